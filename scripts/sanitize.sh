@@ -5,8 +5,9 @@
 #      suites and the HTTP tests against the ASan terrain-server;
 #   2. the `tsan` preset (ThreadSanitizer) into build-tsan/, building only
 #      the concurrency tests: the batch kernel from many threads
-#      (SurfaceBatch.*) and the HTTP tests, whose server runs its worker pool
-#      under concurrent clients.
+#      (SurfaceBatch.*), the connection guard (ConnectionGuard.*: worker pool,
+#      waiting room and watchdog) and the HTTP tests, whose server runs that
+#      pool under concurrent clients.
 # Usage: scripts/sanitize.sh [asan|tsan]...   (default: both)
 # SANITIZE_ASAN_TESTS / SANITIZE_TSAN_TESTS: ctest -R regexes to override the
 # selections (e.g. SANITIZE_ASAN_TESTS='^Surface' for a quick run).
@@ -39,9 +40,9 @@ for step in "${steps[@]}"; do
       ;;
     tsan)
       cmake --preset tsan >/dev/null
-      cmake --build build-tsan -j "$jobs" --target terrain-server surface_batch_test
+      cmake --build build-tsan -j "$jobs" --target terrain-server surface_batch_test api_connection_guard_test
       ctest --test-dir build-tsan --output-on-failure -j "$jobs" --timeout 600 \
-        -R "${SANITIZE_TSAN_TESTS:-^SurfaceBatch\.|^http_}"
+        -R "${SANITIZE_TSAN_TESTS:-^SurfaceBatch\.|^ConnectionGuard\.|^http_}"
       ;;
     *) echo "unknown step '$step' (asan or tsan)" >&2; exit 2 ;;
   esac

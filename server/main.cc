@@ -5,6 +5,7 @@
 // messages, the access log) goes to standard error.
 #include <pthread.h>
 #include <signal.h>
+#include <sys/resource.h>
 
 #include <atomic>
 #include <charconv>
@@ -39,12 +40,14 @@ constexpr std::string_view kUsage =
     "\n"
     "  --host H            address to listen on (default 127.0.0.1)\n"
     "  --port P            port, 0 picks a free one (default 8080)\n"
-    "  --threads N         worker threads (default 64); every open keep-alive connection holds one\n"
+    "  --threads N         worker threads (default 64); a connection holds one from its first byte\n"
+    "                      until it closes (idle keep-alive ones too, for up to 5 s)\n"
     "  --max-points N      most points in one request (default 1000000)\n"
     "  --max-body-mb N     largest request body in MiB (default 64)\n"
     "  --cache-mb N        tile cache budget in MiB for all terrains: tiles load on first use and the\n"
     "                      least recently used are evicted past it; 0 loads every tile at start\n"
-    "  --read-timeout-s N  drop a client that sends nothing for N seconds (default 5)\n"
+    "  --read-timeout-s N  drop a client that sends nothing for N seconds, or takes longer to send a\n"
+    "                      request's headers (default 5)\n"
     "  --write-timeout-s N drop a client that reads nothing for N seconds (default 5)\n"
     "  --no-access-log     do not log a line per request to standard error\n"
     "  --trust-manifests   let manifests name tiles outside their own folder (absolute or ../ paths)\n"
@@ -153,6 +156,17 @@ terrain::Result<std::vector<std::shared_ptr<const terrain::Terrain>>> LoadAll(co
   return terrains;
 }
 
+// Each connection takes two descriptors (the library's and the connection
+// guard's duplicate), and load tests open thousands: lift the soft limit
+// (often 1024) to the hard one.
+void RaiseOpenFileLimit() {
+  rlimit limit{};
+  if (getrlimit(RLIMIT_NOFILE, &limit) == 0 && limit.rlim_cur < limit.rlim_max) {
+    limit.rlim_cur = limit.rlim_max;
+    setrlimit(RLIMIT_NOFILE, &limit);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -200,6 +214,7 @@ int main(int argc, char** argv) {
   sigaddset(&stop_signals, SIGHUP);
   pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
   signal(SIGPIPE, SIG_IGN);
+  RaiseOpenFileLimit();
 
   std::string error;
   const int port = server.Bind(&error);

@@ -30,7 +30,7 @@ target_link_libraries(terrain_api PRIVATE terrain_openimageio)
 set_source_files_properties(static_files.cc PROPERTIES
   COMPILE_DEFINITIONS "TERRAIN_WEB_DIR=\"${PROJECT_SOURCE_DIR}/web/dist\"")
 
-add_library(terrain_http STATIC http_server.cc)
+add_library(terrain_http STATIC http_server.cc connection_guard.cc)
 add_library(terrain::http ALIAS terrain_http)
 target_link_libraries(terrain_http PUBLIC terrain::api PRIVATE PkgConfig::HTTPLIB Threads::Threads terrain_warnings)
 

@@ -10,6 +10,7 @@
 #include "api/json_number.h"
 #include "core/geo_frame.h"
 #include "core/interpolation.h"
+#include "core/tile_cache.h"
 
 namespace terrain::api {
 namespace {
@@ -185,6 +186,7 @@ ApiResponse HandleOpenTopoData(const Terrain* terrain, std::string_view name, co
       AppendJsonNumber(missing, *v);
     }
     const LatLonList points = ParseLocations(locations, config.max_points);
+    TileFailureScope tiles;  // a lazy tile that failed to load: 503 for the request, not a null
     std::string out;
     out.reserve(32 + points.size() * (100 + terrain->name.size()));
     out += "{\"results\":[";
@@ -206,6 +208,10 @@ ApiResponse HandleOpenTopoData(const Terrain* terrain, std::string_view name, co
       out += "}}";
     }
     out += "],\"status\":\"OK\"}";
+    if (tiles.failed()) {
+      const ApiError e = TileUnavailableError(tiles.first().message(), tiles.count());
+      return JsonAnswer(503, "{\"error\":" + JsonQuote(e.message) + ",\"status\":\"SERVER_ERROR\"}");
+    }
     return JsonAnswer(200, std::move(out), points.size());
   } catch (const CompatError& e) {
     return JsonAnswer(400, "{\"error\":" + JsonQuote(e.message) + ",\"status\":\"INVALID_REQUEST\"}");
@@ -241,6 +247,7 @@ ApiResponse HandleOpenElevation(const std::vector<const Terrain*>& geo_terrains,
       points = ParseLocations(QueryValue(request, "locations"), config.max_points);
     }
     if (geo_terrains.empty()) throw CompatError{"This server has no geo-referenced terrain to look up."};
+    TileFailureScope tiles;
     std::string out;
     out.reserve(32 + points.size() * 80);
     out += "{\"results\":[";
@@ -261,6 +268,10 @@ ApiResponse HandleOpenElevation(const std::vector<const Terrain*>& geo_terrains,
       out += '}';
     }
     out += "]}";
+    if (tiles.failed()) {
+      return JsonAnswer(503, "{\"error\":" +
+                                 JsonQuote(TileUnavailableError(tiles.first().message(), tiles.count()).message) + "}");
+    }
     return JsonAnswer(200, std::move(out), points.size());
   } catch (const CompatError& e) {
     return JsonAnswer(400, "{\"error\":" + JsonQuote(e.message) + "}");

@@ -42,11 +42,35 @@ const ErrorRow& RowFor(ErrorCode code) {
 int HttpStatusFor(ErrorCode code) { return RowFor(code).status; }
 std::string_view ErrorCodeName(ErrorCode code) { return RowFor(code).name; }
 
+size_t Utf8SequenceLength(std::string_view s, size_t at) {
+  auto byte = [&](size_t k) { return at + k < s.size() ? static_cast<unsigned char>(s[at + k]) : 0u; };
+  auto continuation = [&](size_t k, unsigned lo = 0x80, unsigned hi = 0xBF) { return byte(k) >= lo && byte(k) <= hi; };
+  const unsigned b0 = byte(0);
+  if (b0 >= 0xC2 && b0 <= 0xDF) return continuation(1) ? 2 : 0;
+  if (b0 >= 0xE0 && b0 <= 0xEF) {
+    const unsigned lo = b0 == 0xE0 ? 0xA0 : 0x80, hi = b0 == 0xED ? 0x9F : 0xBF;
+    return continuation(1, lo, hi) && continuation(2) ? 3 : 0;
+  }
+  if (b0 >= 0xF0 && b0 <= 0xF4) {
+    const unsigned lo = b0 == 0xF0 ? 0x90 : 0x80, hi = b0 == 0xF4 ? 0x8F : 0xBF;
+    return continuation(1, lo, hi) && continuation(2) && continuation(3) ? 4 : 0;
+  }
+  return 0;
+}
+
 std::string JsonQuote(std::string_view s) {
   std::string out;
   out.reserve(s.size() + 2);
   out += '"';
-  for (unsigned char c : s) {
+  for (size_t i = 0; i < s.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    if (c >= 0x80) {
+      if (const size_t n = Utf8SequenceLength(s, i)) {  // well-formed: as it is
+        out.append(s.data() + i, n);
+        i += n - 1;
+        continue;
+      }
+    }
     switch (c) {
       case '"': out += "\\\""; break;
       case '\\': out += "\\\\"; break;
@@ -55,8 +79,8 @@ std::string JsonQuote(std::string_view s) {
       case '\t': out += "\\t"; break;
       default:
         if (c < 0x20 || c >= 0x80) {
-          // Control bytes and non-ASCII are escaped byte-wise, so a message
-          // quoting invalid UTF-8 from a request is still valid JSON.
+          // Control bytes and bytes that are not UTF-8 are escaped one by
+          // one, so a message quoting a bad request is still valid JSON.
           char buf[8];
           std::snprintf(buf, sizeof buf, "\\u%04x", c);
           out += buf;

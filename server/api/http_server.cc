@@ -2,12 +2,46 @@
 
 #include <sys/socket.h>
 
+#include <chrono>
+#include <utility>
+
 #include <httplib.h>
 
+#include "api/connection_guard.h"
 #include "api/errors.h"
+
+namespace {
+// cpp-httplib 0.11 hands each accepted socket straight to a closure for its
+// task queue, so the queue cannot tell which socket a task serves. The
+// library calls accept() through the dynamic linker, so this definition in the
+// executable takes its place and notes the socket; TaskQueue::enqueue, called
+// next on the same (listening) thread, picks it up.
+thread_local int last_accepted_socket = -1;
+}  // namespace
+
+extern "C" int accept(int fd, sockaddr* __restrict address, socklen_t* __restrict length) {
+  const int socket = accept4(fd, address, length, 0);
+  last_accepted_socket = socket;
+  return socket;
+}
 
 namespace terrain::api {
 namespace {
+
+// httplib's worker pool replaced by the ConnectionGuard (slow and silent
+// clients cannot hold the workers; stop closes idle keep-alive connections).
+class GuardedTaskQueue final : public httplib::TaskQueue {
+ public:
+  GuardedTaskQueue(ConnectionGuard::Limits limits, std::shared_ptr<ConnectionGuard::Counters> counters)
+      : guard_(limits, std::move(counters)) {}
+  void enqueue(std::function<void()> serve) override {
+    guard_.Admit(std::exchange(last_accepted_socket, -1), std::move(serve));
+  }
+  void shutdown() override { guard_.Shutdown(); }
+
+ private:
+  ConnectionGuard guard_;
+};
 
 // httplib listens with a backlog of 5 (compiled into Debian's library),
 // which drops SYNs when dozens of load-test connections open at once.
@@ -31,7 +65,17 @@ bool ExpectsBody(const std::string& method) {
 class HttpServer::Impl {
  public:
   Impl(Service& service, HttpConfig config) : service_(service), config_(std::move(config)) {
-    server_.new_task_queue = [threads = config_.threads] { return new httplib::ThreadPool(size_t(threads)); };
+    service_.SetTransportMetrics([counters = connection_counters_] { return ConnectionGuard::RenderMetrics(*counters); });
+    server_.new_task_queue = [c = config_, counters = connection_counters_] {
+      ConnectionGuard::Limits limits;
+      limits.workers = c.threads;
+      limits.first_byte = std::chrono::seconds(c.read_timeout_s);
+      limits.headers = std::chrono::seconds(c.read_timeout_s);
+      limits.keep_alive = std::chrono::seconds(c.keep_alive_timeout_s);
+      return new GuardedTaskQueue(limits, counters);
+    };
+    // Runs after each answer is written (httplib's access-log hook).
+    server_.set_logger([](const httplib::Request&, const httplib::Response&) { ConnectionGuard::OnResponseWritten(); });
     server_.set_tcp_nodelay(true);  // Nagle + delayed ACK costs ~40 ms a small answer
     // httplib closes a connection after this many requests (default 5): make that rare.
     server_.set_keep_alive_max_count(1000000);
@@ -41,6 +85,7 @@ class HttpServer::Impl {
     server_.set_payload_max_length(service_.config().max_body_bytes);
 
     server_.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
+      ConnectionGuard::OnRequestHeaders();
       // A request without Content-Length or Transfer-Encoding has no body
       // (RFC 9112 section 6.3): answer it now instead of letting httplib wait
       // for a body until the read timeout.
@@ -66,6 +111,13 @@ class HttpServer::Impl {
       const ApiError error = ErrorForLibraryStatus(res.status, service_.config().max_body_bytes);
       ApiResponse api = ErrorResponse(error);
       res.set_content(api.body, std::string(api.content_type));
+      // After a request the library could not parse (400, 414, 431) the
+      // stream is out of step: the rest would be read as another request.
+      // httplib 0.11 would keep reading it, so the guard closes it.
+      if (res.status != 413) {
+        res.set_header("Connection", "close");
+        ConnectionGuard::CloseAfterAnswer();
+      }
       service_.RecordLibraryAnswer(req.method, req.path, res.status);
       return httplib::Server::HandlerResponse::Handled;
     }));
@@ -94,8 +146,10 @@ class HttpServer::Impl {
     // is abandoned and the connection closed.
     size_t received = 0;
     const size_t drain_cap = limit + (size_t(64) << 20);
+    ConnectionGuard::OnBodyProgress(0);
     const bool complete = reader([&](const char* data, size_t length) {
       received += length;
+      ConnectionGuard::OnBodyProgress(received);
       if (received <= limit) {
         body.append(data, length);
         return true;
@@ -103,6 +157,7 @@ class HttpServer::Impl {
       body.clear();
       return received <= drain_cap;
     });
+    ConnectionGuard::OnBodyDone();
     // httplib refuses a Content-Length past the limit itself, with 413.
     const bool too_large = received > limit || (!complete && res.status == 413);
     if (too_large || !complete) {
@@ -141,6 +196,7 @@ class HttpServer::Impl {
 
   Service& service_;
   HttpConfig config_;
+  std::shared_ptr<ConnectionGuard::Counters> connection_counters_ = std::make_shared<ConnectionGuard::Counters>();
   TunedServer server_;
 };
 

@@ -83,7 +83,7 @@ class Scanner {
     const size_t start = i_;
     bool escaped = false;
     while (i_ < s_.size()) {
-      const char c = s_[i_];
+      const unsigned char c = static_cast<unsigned char>(s_[i_]);
       if (c == '"') {
         *out = escaped ? Unescape(s_.substr(start, i_ - start)) : s_.substr(start, i_ - start);
         ++i_;
@@ -95,18 +95,28 @@ class Scanner {
         if (i_ >= s_.size()) break;
         const char e = s_[i_];
         if (e == 'u') {
-          if (i_ + 4 >= s_.size()) break;
-          for (int k = 1; k <= 4; ++k) {
-            if (!std::isxdigit(static_cast<unsigned char>(s_[i_ + k]))) { Syntax("bad \\u escape"); return false; }
-          }
+          const int unit = HexUnitAt(i_ + 1);
+          if (unit < 0) { Syntax("bad \\u escape"); return false; }
           i_ += 4;
+          // RFC 8259 strings are Unicode: a surrogate escape only as a high-low pair.
+          if (unit >= 0xDC00 && unit <= 0xDFFF) { Syntax("lone low surrogate \\u escape"); return false; }
+          if (unit >= 0xD800 && unit <= 0xDBFF) {
+            const int low = i_ + 2 < s_.size() && s_[i_ + 1] == '\\' && s_[i_ + 2] == 'u' ? HexUnitAt(i_ + 3) : -1;
+            if (low < 0xDC00 || low > 0xDFFF) { Syntax("high surrogate \\u escape without its low half"); return false; }
+            i_ += 6;
+          }
         } else if (e == '\0' || std::strchr("\"\\/bfnrt", e) == nullptr) {
           Syntax("bad escape in a string");
           return false;
         }
-      } else if (static_cast<unsigned char>(c) < 0x20) {
+      } else if (c < 0x20) {
         Syntax("control character in a string");
         return false;
+      } else if (c >= 0x80) {
+        const size_t length = Utf8SequenceLength(s_, i_);
+        if (length == 0) { Syntax("invalid UTF-8 in a string"); return false; }
+        i_ += length;
+        continue;
       }
       ++i_;
     }
@@ -114,9 +124,21 @@ class Scanner {
     return false;
   }
 
+  // The value of the 4 hex digits at `at`, or -1.
+  int HexUnitAt(size_t at) const {
+    if (at + 4 > s_.size()) return -1;
+    int unit = 0;
+    for (size_t k = at; k < at + 4; ++k) {
+      const char h = s_[k];
+      const int digit = h >= '0' && h <= '9' ? h - '0' : h >= 'a' && h <= 'f' ? h - 'a' + 10 : h >= 'A' && h <= 'F' ? h - 'A' + 10 : -1;
+      if (digit < 0) return -1;
+      unit = unit * 16 + digit;
+    }
+    return unit;
+  }
+
   // Decodes the escapes of an already validated string body into key_buffer_
-  // (\uXXXX as UTF-8; lone surrogates are kept as their 3-byte form, which
-  // matches no key we take).
+  // (\uXXXX and surrogate pairs as UTF-8).
   std::string_view Unescape(std::string_view raw) {
     key_buffer_.clear();
     for (size_t k = 0; k < raw.size(); ++k) {
@@ -129,15 +151,25 @@ class Scanner {
         case 'r': key_buffer_ += '\r'; break;
         case 't': key_buffer_ += '\t'; break;
         case 'u': {
-          const unsigned cp = unsigned(std::stoul(std::string(raw.substr(k + 1, 4)), nullptr, 16));
+          unsigned cp = unsigned(std::stoul(std::string(raw.substr(k + 1, 4)), nullptr, 16));
           k += 4;
+          if (cp >= 0xD800 && cp <= 0xDBFF) {  // validated: the low half follows
+            const unsigned low = unsigned(std::stoul(std::string(raw.substr(k + 3, 4)), nullptr, 16));
+            cp = 0x10000 + ((cp - 0xD800) << 10) + (low - 0xDC00);
+            k += 6;
+          }
           if (cp < 0x80) {
             key_buffer_ += char(cp);
           } else if (cp < 0x800) {
             key_buffer_ += char(0xC0 | (cp >> 6));
             key_buffer_ += char(0x80 | (cp & 0x3F));
-          } else {
+          } else if (cp < 0x10000) {
             key_buffer_ += char(0xE0 | (cp >> 12));
+            key_buffer_ += char(0x80 | ((cp >> 6) & 0x3F));
+            key_buffer_ += char(0x80 | (cp & 0x3F));
+          } else {
+            key_buffer_ += char(0xF0 | (cp >> 18));
+            key_buffer_ += char(0x80 | ((cp >> 12) & 0x3F));
             key_buffer_ += char(0x80 | ((cp >> 6) & 0x3F));
             key_buffer_ += char(0x80 | (cp & 0x3F));
           }

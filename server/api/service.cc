@@ -344,7 +344,14 @@ ApiResponse Service::Handle(const ApiRequest& request) {
                                                                   ", not " + std::string(request.method)});
       response.allow = allow;
     } else {
+      // A lazy tile that failed to load makes any route's answer 503 (the
+      // batch and compat routes say so themselves, in their own scopes; this
+      // one covers the rest, such as mesh and hillshade).
+      TileFailureScope tiles;
       response = Dispatch(Snapshot(), route, name, request);
+      if (tiles.failed() && response.status < 500) {
+        response = ErrorResponse(TileUnavailableError(tiles.first().message(), tiles.count()));
+      }
     }
   } catch (const std::bad_alloc&) {
     response = ErrorResponse({ErrorCode::kInternal, "the server ran out of memory for this request; send fewer points"});
@@ -485,6 +492,7 @@ ApiResponse Service::HandleMetrics(const Catalog& catalog) const {
            "# TYPE terrain_tile_load_seconds summary\n"
            "terrain_tile_load_seconds_sum " + std::string(seconds) + "\n"
            "terrain_tile_load_seconds_count " + std::to_string(st.misses) + "\n";
+  if (transport_metrics_) extra += transport_metrics_();
   ApiResponse r;
   r.content_type = "text/plain; version=0.0.4; charset=utf-8";
   r.body = metrics_.Render(extra);

@@ -63,6 +63,10 @@ class Service {
   // any route ran, such as 413 from the body limit.
   void RecordLibraryAnswer(std::string_view method, std::string_view path, int status);
 
+  // Adds the transport's counters (connections) to /metrics. Call before
+  // serving: it is read without a lock.
+  void SetTransportMetrics(std::function<std::string()> render) { transport_metrics_ = std::move(render); }
+
   // Every route Handle() answers, for the OpenAPI check and the docs.
   static std::span<const RouteSpec> Routes();
 
@@ -102,6 +106,7 @@ class Service {
   std::mutex reload_mutex_;
   TerrainLoader loader_;  // guarded by reload_mutex_
   Metrics metrics_;
+  std::function<std::string()> transport_metrics_;
 };
 
 }  // namespace terrain::api

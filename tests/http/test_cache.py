@@ -8,6 +8,7 @@ points on it while other points answer; putting the file back recovers.
 """
 from __future__ import annotations
 
+import json
 import random
 import re
 import shutil
@@ -180,3 +181,58 @@ def test_start_validates_without_decoding(world, tmp_path):
     (copy / "tiles" / "r1_c1.raw").write_bytes(b"\0" * 100)
     with pytest.raises(tl.ServerStartError):
         tl.Server(["--cache-mb", "1", str(copy)])
+
+
+def test_every_route_answers_503_for_a_broken_tile(world, tmp_path):
+    """Not only heights/place: profile, raycast, mesh, hillshade and the compat
+    routes (in their own error forms) say 503 instead of a hole, and recover."""
+    folder, grid = world
+    copy = tmp_path / "geobig"
+    shutil.copytree(folder, copy)
+    # The same samples as a geographic terrain: 0.001 degree cells, sample
+    # (0, 0) at lon 10, lat 46 (rows run south).
+    manifest = json.loads((copy / "terrain.json").read_text())
+    manifest.update(name="geobig", cell_spacing=0.001, origin={"x": 10.0, "z": 46.0}, geo={"type": "geographic"})
+    (copy / "terrain.json").write_text(json.dumps(manifest))
+    server, api = start(copy, "--cache-mb", str(BUDGET_MB))
+    try:
+        victim = copy / "tiles" / "r3_c4.raw"
+        saved = victim.read_bytes()
+        victim.unlink()
+        i, j = 3 * (SIZE - 1) + 40, 4 * (SIZE - 1) + 50  # inside tile (3, 4)
+        lon, lat = 10.0 + j * 0.001, 46.0 - i * 0.001
+        lon0, lat0 = 10.0005, 45.9995  # inside tile (0, 0)
+        cell = 0.001
+        requests_ = [
+            ("GET", f"/v1/terrains/geobig/height?lat={lat}&lon={lon}", None),
+            ("POST", "/v1/terrains/geobig/profile", {"path": [[lon - 5 * cell, lat], [lon + 5 * cell, lat]],
+                                                     "samples": 5}),
+            ("POST", "/v1/terrains/geobig/raycast",
+             {"rays": [{"origin": [lon, 10_000.0, lat], "direction": [0, -1, 0]}]}),
+            ("GET", f"/v1/terrains/geobig/mesh?bbox={lon - 2 * cell},{lat - 2 * cell},{lon + 2 * cell},"
+                    f"{lat + 2 * cell}", None),
+            ("GET", "/v1/terrains/geobig/hillshade.png?width=64&height=64", None),
+        ]
+        for method, path, body in requests_:
+            r = api.request(method, path, json=body)
+            assert r.status_code == 503, (path, r.status_code, r.text[:200])
+            err = r.json()["error"]
+            assert err["code"] == "tile_unavailable" and "r3_c4.raw" in err["message"], (path, err)
+        r = api.get("/v1/geobig", params={"locations": f"{lat0},{lon0}|{lat},{lon}"})
+        assert r.status_code == 503, r.text
+        assert r.json()["status"] == "SERVER_ERROR" and "r3_c4.raw" in r.json()["error"]
+        r = api.post("/api/v1/lookup", json={"locations": [{"latitude": lat, "longitude": lon}]})
+        assert r.status_code == 503, r.text
+        assert "r3_c4.raw" in r.json()["error"]
+        # Points elsewhere still answer on the compat routes.
+        r = api.get("/v1/geobig", params={"locations": f"{lat0},{lon0}"})
+        assert r.status_code == 200 and r.json()["results"][0]["elevation"] is not None, r.text
+        # The file back: every route answers again.
+        victim.write_bytes(saved)
+        for method, path, body in requests_:
+            r = api.request(method, path, json=body)
+            assert r.status_code == 200, (path, r.status_code, r.text[:200])
+        r = api.get("/v1/geobig", params={"locations": f"{lat},{lon}"})
+        assert r.status_code == 200 and r.json()["results"][0]["elevation"] is not None
+    finally:
+        server.stop()

@@ -99,6 +99,40 @@ TEST(PointsJson, ErrorsCarryTheSpecsCodes) {
   }
 }
 
+// RFC 8259 text is UTF-8 and its strings are Unicode: nlohmann refuses the
+// same bodies, so every body route calls them malformed alike.
+TEST(PointsJson, StringsMustBeUnicode) {
+  const char* malformed[] = {
+      "{\"points\": [], \"\xff\": 1}",            // not a UTF-8 byte
+      "{\"points\": [], \"\xc3\": 1}",            // truncated sequence
+      "{\"points\": [], \"\xc0\xaf\": 1}",       // overlong '/'
+      "{\"points\": [], \"\xed\xa0\x80\": 1}",   // an encoded surrogate
+      "{\"points\": [], \"\xf4\x90\x80\x80\": 1}",  // past U+10FFFF
+      R"({"points": [], "\ud800": 1})",             // lone high surrogate
+      R"({"points": [], "\udc00": 1})",             // lone low surrogate
+      R"({"points": [], "\ud800\u0041": 1})",       // high surrogate, then not a low one
+  };
+  for (const char* body : malformed) {
+    std::vector<Point2> pts;
+    const auto error = Parse(body, &pts);
+    ASSERT_TRUE(error.has_value()) << body;
+    EXPECT_EQ(error->code, ErrorCode::kInvalidJson) << body << " -> " << error->message;
+  }
+  // Well-formed non-ASCII keys are keys like any other: unknown.
+  for (const char* body : {"{\"points\": [], \"h\xc3\xb6he\": 1}", "{\"points\": [], \"\xf0\x9f\x97\xbb\": 1}",
+                           R"({"points": [], "\ud83d\uddfb": 1})"}) {
+    std::vector<Point2> pts;
+    const auto error = Parse(body, &pts);
+    ASSERT_TRUE(error.has_value()) << body;
+    EXPECT_EQ(error->code, ErrorCode::kInvalidParameter) << body << " -> " << error->message;
+  }
+  // A surrogate pair decodes to its one code point (U+1F5FB as 4 UTF-8 bytes).
+  std::vector<Point2> pts;
+  const auto error = Parse(R"({"points": [], "\ud83d\uddfb": 1})", &pts);
+  ASSERT_TRUE(error.has_value());
+  EXPECT_NE(error->message.find("\xf0\x9f\x97\xbb"), std::string::npos) << error->message;
+}
+
 TEST(PointsJson, MaxPointsIsInclusive) {
   std::vector<Point2> pts;
   EXPECT_FALSE(Parse(R"({"points": [[1,2],[3,4],[5,6]]})", &pts, nullptr, 3));

@@ -1,0 +1,169 @@
+"""Slow and abusive clients against a real server with few workers and short
+timeouts: slowloris headers, silent connections, clients that never read their
+answer, idle keep-alive clients at stop. In each case the server keeps serving
+others within its timeouts and takes its workers back."""
+from __future__ import annotations
+
+import random
+import signal
+import socket
+import threading
+import time
+
+import requests
+
+import terrain_testlib as tl
+
+
+def healthz_ok(server, timeout=4.0):
+    """One fresh-connection request; returns its latency (asserts a 200)."""
+    start = time.monotonic()
+    r = requests.get(server.url + "/healthz", timeout=(timeout, timeout), headers={"Connection": "close"})
+    assert r.status_code == 200
+    return time.monotonic() - start
+
+
+def closed_by_server(sock, within):
+    """True if the server closes `sock` (EOF or reset) within `within` seconds."""
+    sock.settimeout(within)
+    try:
+        while True:
+            chunk = sock.recv(65536)
+            if not chunk:
+                return True
+    except (ConnectionResetError, BrokenPipeError):
+        return True
+    except socket.timeout:
+        return False
+
+
+def test_slowloris_headers_are_cut_and_others_served(fresh_server, terrains):
+    # 2 workers, 4 slowloris clients: without a header deadline the workers
+    # would be theirs for as long as they keep trickling.
+    server = fresh_server("--threads", "2", "--read-timeout-s", "1", "--no-access-log",
+                          terrains["rand"].manifest_path)
+    socks = [socket.create_connection((server.host, server.port), timeout=5) for _ in range(4)]
+    stop = threading.Event()
+    cut_at = {}
+
+    def trickle(k, s):
+        s.sendall(b"GET /healthz HTTP/1.1\r\nHost: x\r\nX-Slow: ")
+        start = time.monotonic()
+        while not stop.is_set() and time.monotonic() - start < 20:
+            try:
+                s.send(b"a")  # one byte every 0.25 s: each read is well inside the 1 s timeout
+            except OSError:
+                cut_at[k] = time.monotonic() - start
+                return
+            time.sleep(0.25)
+
+    threads = [threading.Thread(target=trickle, args=(k, s)) for k, s in enumerate(socks)]
+    for t in threads:
+        t.start()
+    try:
+        time.sleep(0.3)  # every slowloris client holds a worker by now
+        # Others are served: at worst after the 1 s header deadline frees a worker.
+        latencies = [healthz_ok(server) for _ in range(5)]
+        assert max(latencies) < 3.0, latencies
+        # Every slowloris connection is closed by the server, about 1 s after its first byte.
+        for s in socks:
+            assert closed_by_server(s, 5.0), "a slowloris connection is still open"
+    finally:
+        stop.set()
+        for t in threads:
+            t.join(timeout=10)
+        for s in socks:
+            s.close()
+    assert healthz_ok(server) < 1.0
+
+
+def test_slow_body_is_cut_and_others_served(fresh_server, terrains):
+    # Complete headers, then the body a byte every 0.25 s: far below 16 KiB/s.
+    server = fresh_server("--threads", "1", "--read-timeout-s", "1", "--no-access-log",
+                          terrains["rand"].manifest_path)
+    slow = socket.create_connection((server.host, server.port), timeout=5)
+    try:
+        slow.sendall(f"POST /v1/terrains/rand/heights HTTP/1.1\r\nHost: {server.hostport}\r\n"
+                     "Content-Type: application/json\r\nContent-Length: 1000\r\n\r\n".encode())
+        start = time.monotonic()
+        cut = False
+        while time.monotonic() - start < 6:
+            try:
+                slow.send(b" ")
+            except OSError:
+                cut = True
+                break
+            time.sleep(0.25)
+            if time.monotonic() - start > 1.0 and healthz_ok(server, timeout=4.0) < 3.0:
+                break  # the only worker is serving others again
+        assert cut or closed_by_server(slow, 3.0), "the slow body's connection is still open"
+        assert time.monotonic() - start < 6
+        metrics = requests.get(server.url + "/metrics", timeout=5).text
+        assert 'terrain_connections_closed_total{reason="slow_body"} 1' in metrics
+    finally:
+        slow.close()
+
+
+def test_silent_connections_hold_no_worker_and_are_closed(fresh_server, terrains):
+    server = fresh_server("--threads", "2", "--read-timeout-s", "2", "--no-access-log",
+                          terrains["rand"].manifest_path)
+    silent = [socket.create_connection((server.host, server.port), timeout=5) for _ in range(150)]
+    try:
+        time.sleep(0.2)
+        # 150 silent connections, 2 workers: the workers are still free.
+        start = time.monotonic()
+        with requests.Session() as s:
+            for _ in range(20):
+                r = s.get(server.url + "/v1/terrains/rand/height", params={"x": 1, "z": 1}, timeout=(2, 2))
+                assert r.status_code == 200
+        assert time.monotonic() - start < 1.5, "silent connections delayed other clients"
+        # The server closes them after the read timeout (2 s).
+        t0 = time.monotonic()
+        assert all(closed_by_server(s, 6.0) for s in silent), "a silent connection is still open"
+        assert time.monotonic() - t0 < 6.0
+        metrics = requests.get(server.url + "/metrics", timeout=5).text
+        assert "terrain_connections_closed_total{reason=\"silent\"} 150" in metrics, metrics[-1500:]
+    finally:
+        for s in silent:
+            s.close()
+
+
+def test_client_that_stops_reading_is_dropped(fresh_server, terrains):
+    g = terrains["rand"]
+    server = fresh_server("--threads", "1", "--write-timeout-s", "1", "--no-access-log", g.manifest_path)
+    # An 8 MB answer: more than the kernel's socket buffers hold (the send
+    # buffer alone grows to 4 MB), so the worker blocks writing it.
+    points = tl.random_points(g, 1000, random.Random(7)) * 1000
+    body = tl.pack_points(points)
+    greedy = socket.create_connection((server.host, server.port), timeout=10)
+    greedy.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4096)
+    try:
+        head = (f"POST /v1/terrains/rand/heights HTTP/1.1\r\nHost: {server.hostport}\r\n"
+                "Content-Type: application/octet-stream\r\n"
+                f"Content-Length: {len(body)}\r\n\r\n").encode()
+        greedy.sendall(head + body)
+        time.sleep(0.5)  # the one worker is now blocked writing to a client that reads nothing
+        # The only worker comes back after the 1 s write timeout. It can only
+        # be free if it gave up on the greedy client: 8 MB cannot fit in a
+        # 4 MB send buffer plus the client's 8 KB receive window.
+        assert healthz_ok(server, timeout=5.0) < 4.0
+    finally:
+        greedy.close()
+
+
+def test_stop_does_not_wait_for_idle_keep_alive_clients(fresh_server, terrains):
+    # The keep-alive wait is 5 s; stopping closes idle connections at once.
+    server = fresh_server("--no-access-log", terrains["rand"].manifest_path)
+    sessions = [requests.Session() for _ in range(3)]
+    try:
+        for s in sessions:
+            assert s.get(server.url + "/healthz", timeout=(2, 2)).status_code == 200
+        time.sleep(0.2)
+        start = time.monotonic()
+        server.send_signal(signal.SIGTERM)
+        assert server.wait(timeout=10) == 0
+        took = time.monotonic() - start
+        assert took < 2.0, f"stop took {took:.1f}s with idle keep-alive clients"
+    finally:
+        for s in sessions:
+            s.close()

@@ -1,0 +1,327 @@
+// ConnectionGuard over socket pairs: the "server" end is admitted with a serve
+// function that reads like an HTTP worker would; the test plays the client.
+#include "api/connection_guard.h"
+
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <future>
+#include <string>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+namespace terrain::api {
+namespace {
+
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+
+struct Pair {
+  int server = -1;
+  int client = -1;
+  Pair() {
+    int fds[2];
+    EXPECT_EQ(socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, fds), 0);
+    server = fds[0];
+    client = fds[1];
+  }
+  ~Pair() {
+    if (client >= 0) close(client);
+  }
+};
+
+// Reads until "\n\n" or end-of-file; returns what it read (a worker's header read).
+std::string ReadHeaders(int fd) {
+  std::string got;
+  char c;
+  while (recv(fd, &c, 1, 0) == 1) {
+    got += c;
+    if (got.ends_with("\n\n")) break;
+  }
+  return got;
+}
+
+// True once `fd` reads end-of-file (or an error) within `limit`.
+bool ClosedWithin(int fd, std::chrono::milliseconds limit) {
+  timeval tv{0, int(std::chrono::duration_cast<std::chrono::microseconds>(limit).count())};
+  if (limit >= 1s) tv = {long(limit / 1s), 0};
+  setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+  char c;
+  const ssize_t n = recv(fd, &c, 1, 0);
+  return n == 0 || (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK);
+}
+
+ConnectionGuard::Limits Short(int workers) {
+  ConnectionGuard::Limits l;
+  l.workers = workers;
+  l.first_byte = 400ms;
+  l.headers = 400ms;
+  l.keep_alive = 300ms;
+  return l;
+}
+
+TEST(ConnectionGuard, ServesAConnectionOnceItSendsAndNotBefore) {
+  ConnectionGuard guard(Short(1));
+  Pair p;
+  std::promise<std::string> served;
+  std::atomic<bool> started{false};
+  guard.Admit(p.server, [&, fd = p.server] {
+    started = true;
+    served.set_value(ReadHeaders(fd));
+    close(fd);
+  });
+  std::this_thread::sleep_for(100ms);
+  EXPECT_FALSE(started) << "a worker was given to a connection that sent nothing";
+  ASSERT_EQ(send(p.client, "GET /\n\n", 7, 0), 7);
+  auto f = served.get_future();
+  ASSERT_EQ(f.wait_for(2s), std::future_status::ready);
+  EXPECT_EQ(f.get(), "GET /\n\n");
+  EXPECT_EQ(guard.counts().closed_silent.load(), 0u);
+}
+
+TEST(ConnectionGuard, SilentConnectionsHoldNoWorkerAndAreClosed) {
+  ConnectionGuard guard(Short(1));  // one worker only
+  Pair silent[8];
+  for (auto& p : silent) {
+    guard.Admit(p.server, [fd = p.server] {
+      ReadHeaders(fd);
+      close(fd);
+    });
+  }
+  // A live client behind them is served at once.
+  Pair live;
+  std::promise<void> served;
+  guard.Admit(live.server, [&, fd = live.server] {
+    ReadHeaders(fd);
+    served.set_value();
+    close(fd);
+  });
+  const auto start = Clock::now();
+  ASSERT_EQ(send(live.client, "x\n\n", 3, 0), 3);
+  ASSERT_EQ(served.get_future().wait_for(2s), std::future_status::ready);
+  EXPECT_LT(Clock::now() - start, 300ms);
+  // The silent ones are closed after first_byte (400 ms), not before.
+  for (auto& p : silent) EXPECT_TRUE(ClosedWithin(p.client, 2s));
+  const auto waited = Clock::now() - start;
+  EXPECT_GE(waited, 350ms);
+  EXPECT_EQ(guard.counts().closed_silent.load(), 8u);
+  EXPECT_EQ(guard.counts().admitted.load(), 9u);
+}
+
+TEST(ConnectionGuard, SlowHeadersAreCutAtTheDeadline) {
+  ConnectionGuard guard(Short(1));
+  Pair p;
+  std::promise<std::string> got;
+  guard.Admit(p.server, [&, fd = p.server] {
+    got.set_value(ReadHeaders(fd));
+    close(fd);
+  });
+  // A byte every 50 ms: each read is quick, the headers never end.
+  const auto start = Clock::now();
+  auto f = got.get_future();
+  int sent = 0;
+  while (f.wait_for(50ms) != std::future_status::ready && Clock::now() - start < 3s) {
+    if (send(p.client, "a", 1, MSG_NOSIGNAL) == 1) ++sent;
+  }
+  ASSERT_EQ(f.wait_for(0s), std::future_status::ready) << "slow headers were never cut";
+  const auto waited = Clock::now() - start;
+  EXPECT_GE(waited, 350ms);
+  EXPECT_LT(waited, 1500ms);
+  EXPECT_GT(sent, 3);
+  EXPECT_EQ(guard.counts().closed_slow_headers.load(), 1u);
+}
+
+TEST(ConnectionGuard, HandledRequestIsNotCutAndIdleAllowanceFollowsTheAnswer) {
+  ConnectionGuard guard(Short(1));
+  Pair p;
+  std::promise<std::string> second;
+  guard.Admit(p.server, [&, fd = p.server] {
+    ReadHeaders(fd);
+    ConnectionGuard::OnRequestHeaders();
+    std::this_thread::sleep_for(700ms);  // a long handler: past the headers deadline
+    send(fd, "ok", 2, MSG_NOSIGNAL);
+    ConnectionGuard::OnResponseWritten();
+    second.set_value(ReadHeaders(fd));  // keep-alive: the next request
+    close(fd);
+  });
+  ASSERT_EQ(send(p.client, "1\n\n", 3, 0), 3);
+  char answer[2];
+  ASSERT_EQ(recv(p.client, answer, 2, MSG_WAITALL), 2) << "the handled request was cut";
+  // Idle for 500 ms (< keep_alive + headers = 700 ms), then the next request.
+  std::this_thread::sleep_for(500ms);
+  ASSERT_EQ(send(p.client, "2\n\n", 3, 0), 3);
+  auto f = second.get_future();
+  ASSERT_EQ(f.wait_for(2s), std::future_status::ready);
+  EXPECT_EQ(f.get(), "2\n\n");
+  EXPECT_EQ(guard.counts().closed_slow_headers.load(), 0u);
+}
+
+TEST(ConnectionGuard, ShutdownClosesWaitingAndIdleAndFinishesInFlight) {
+  ConnectionGuard::Limits limits = Short(4);
+  limits.first_byte = limits.headers = limits.keep_alive = 60s;  // only the stop closes anything
+  auto guard = std::make_unique<ConnectionGuard>(limits);
+  Pair waiting, idle, busy;
+  guard->Admit(waiting.server, [fd = waiting.server] {
+    ReadHeaders(fd);
+    close(fd);
+  });
+  std::promise<void> idle_ready, busy_started;
+  guard->Admit(idle.server, [&, fd = idle.server] {
+    ReadHeaders(fd);
+    ConnectionGuard::OnResponseWritten();
+    idle_ready.set_value();
+    ReadHeaders(fd);  // the keep-alive wait
+    close(fd);
+  });
+  std::atomic<bool> busy_finished{false};
+  guard->Admit(busy.server, [&, fd = busy.server] {
+    ReadHeaders(fd);
+    ConnectionGuard::OnRequestHeaders();
+    busy_started.set_value();
+    std::this_thread::sleep_for(300ms);
+    send(fd, "done", 4, MSG_NOSIGNAL);
+    busy_finished = true;
+    close(fd);
+  });
+  ASSERT_EQ(send(idle.client, "i\n\n", 3, 0), 3);
+  ASSERT_EQ(send(busy.client, "b\n\n", 3, 0), 3);
+  ASSERT_EQ(idle_ready.get_future().wait_for(2s), std::future_status::ready);
+  ASSERT_EQ(busy_started.get_future().wait_for(2s), std::future_status::ready);
+
+  const auto start = Clock::now();
+  guard->Shutdown();
+  EXPECT_LT(Clock::now() - start, 2s) << "Shutdown waited for a timeout";
+  EXPECT_TRUE(busy_finished) << "Shutdown returned before the request in flight finished";
+  char answer[4];
+  EXPECT_EQ(recv(busy.client, answer, 4, MSG_WAITALL), 4);
+  EXPECT_TRUE(ClosedWithin(waiting.client, 1s));
+  EXPECT_TRUE(ClosedWithin(idle.client, 1s));
+  EXPECT_EQ(guard->counts().closed_at_stop.load(), 2u);
+  guard->Shutdown();  // a second call is harmless
+}
+
+TEST(ConnectionGuard, TimeQueuedForABusyWorkerIsNotTheClients) {
+  ConnectionGuard guard(Short(1));
+  Pair busy, queued;
+  guard.Admit(busy.server, [fd = busy.server] {
+    ReadHeaders(fd);
+    ConnectionGuard::OnRequestHeaders();
+    std::this_thread::sleep_for(700ms);  // the only worker, past the 400 ms headers deadline
+    send(fd, "1", 1, MSG_NOSIGNAL);
+    close(fd);
+  });
+  std::promise<std::string> got;
+  guard.Admit(queued.server, [&, fd = queued.server] {
+    got.set_value(ReadHeaders(fd));
+    send(fd, "2", 1, MSG_NOSIGNAL);
+    close(fd);
+  });
+  ASSERT_EQ(send(busy.client, "b\n\n", 3, 0), 3);
+  std::this_thread::sleep_for(50ms);
+  ASSERT_EQ(send(queued.client, "q\n\n", 3, 0), 3);  // complete at once, then queued ~650 ms
+  auto f = got.get_future();
+  ASSERT_EQ(f.wait_for(3s), std::future_status::ready);
+  EXPECT_EQ(f.get(), "q\n\n");
+  char c = 0;
+  EXPECT_EQ(recv(queued.client, &c, 1, MSG_WAITALL), 1);
+  EXPECT_EQ(c, '2');
+  EXPECT_EQ(guard.counts().closed_slow_headers.load(), 0u);
+}
+
+// Reads a body of `length` bytes as the HTTP layer does, reporting progress.
+bool ReadBody(int fd, size_t length) {
+  ConnectionGuard::OnBodyProgress(0);
+  size_t received = 0;
+  char buf[65536];
+  while (received < length) {
+    const ssize_t n = recv(fd, buf, sizeof buf, 0);
+    if (n <= 0) return false;
+    received += size_t(n);
+    ConnectionGuard::OnBodyProgress(received);
+  }
+  ConnectionGuard::OnBodyDone();
+  return true;
+}
+
+TEST(ConnectionGuard, SlowBodyIsCutFastBodyIsNot) {
+  ConnectionGuard::Limits limits = Short(2);
+  limits.min_body_rate = 1000;  // bytes/s, after the 400 ms grace
+  ConnectionGuard guard(limits);
+  Pair slow, fast;
+  std::promise<bool> slow_done, fast_done;
+  constexpr size_t kFastBody = 1 << 20;
+  guard.Admit(slow.server, [&, fd = slow.server] {
+    ReadHeaders(fd);
+    ConnectionGuard::OnRequestHeaders();
+    slow_done.set_value(ReadBody(fd, 1000));
+    close(fd);
+  });
+  guard.Admit(fast.server, [&, fd = fast.server] {
+    ReadHeaders(fd);
+    ConnectionGuard::OnRequestHeaders();
+    std::this_thread::sleep_for(600ms);  // handling before the body: not the client's time
+    fast_done.set_value(ReadBody(fd, kFastBody));
+    close(fd);
+  });
+  ASSERT_EQ(send(fast.client, "f\n\n", 3, 0), 3);
+  std::thread fast_sender([&] {
+    const std::string body(kFastBody, 'x');  // 1 MiB at socket speed: far above 1000 B/s
+    size_t sent = 0;
+    while (sent < body.size()) {
+      const ssize_t n = send(fast.client, body.data() + sent, body.size() - sent, MSG_NOSIGNAL);
+      if (n <= 0) break;
+      sent += size_t(n);
+    }
+  });
+  ASSERT_EQ(send(slow.client, "s\n\n", 3, 0), 3);
+  const auto start = Clock::now();
+  auto f = slow_done.get_future();
+  while (f.wait_for(50ms) != std::future_status::ready && Clock::now() - start < 3s) {
+    send(slow.client, "b", 1, MSG_NOSIGNAL);  // 20 bytes/s
+  }
+  ASSERT_EQ(f.wait_for(0s), std::future_status::ready) << "the slow body was never cut";
+  EXPECT_FALSE(f.get());
+  EXPECT_LT(Clock::now() - start, 1500ms);
+  fast_sender.join();
+  auto g = fast_done.get_future();
+  ASSERT_EQ(g.wait_for(3s), std::future_status::ready);
+  EXPECT_TRUE(g.get()) << "a fast body was cut";
+  EXPECT_EQ(guard.counts().closed_slow_body.load(), 1u);
+  EXPECT_EQ(guard.counts().closed_slow_headers.load(), 0u);
+}
+
+TEST(ConnectionGuard, UnknownSocketIsServedUnguarded) {
+  ConnectionGuard guard(Short(1));
+  std::promise<void> ran;
+  guard.Admit(-1, [&] { ran.set_value(); });
+  EXPECT_EQ(ran.get_future().wait_for(2s), std::future_status::ready);
+  EXPECT_EQ(guard.counts().admitted.load(), 0u);
+}
+
+TEST(ConnectionGuard, ManyConnectionsAllServed) {
+  ConnectionGuard guard(Short(3));
+  constexpr int kConnections = 200;
+  std::atomic<int> served{0};
+  std::vector<Pair> pairs(kConnections);
+  for (auto& p : pairs) {
+    guard.Admit(p.server, [&, fd = p.server] {
+      if (ReadHeaders(fd) == "q\n\n") send(fd, "a", 1, MSG_NOSIGNAL);
+      served.fetch_add(1);
+      close(fd);
+    });
+  }
+  for (auto& p : pairs) ASSERT_EQ(send(p.client, "q\n\n", 3, 0), 3);
+  for (auto& p : pairs) {
+    char c = 0;
+    ASSERT_EQ(recv(p.client, &c, 1, MSG_WAITALL), 1);
+    EXPECT_EQ(c, 'a');
+  }
+  guard.Shutdown();  // joins the workers: every serve has returned
+  EXPECT_EQ(served.load(), kConnections);
+}
+
+}  // namespace
+}  // namespace terrain::api
