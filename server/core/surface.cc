@@ -42,6 +42,9 @@ struct TileAccess {
   QueryStatus status = QueryStatus::kNoData;  // why ptr is null
   int64_t failed = -1;
   uint64_t hits = 0;
+  // Set by callers that use only the pointer of the last Get (the batch
+  // kernel): a tile switch then lets the tiles evicted meanwhile be freed.
+  bool release_on_switch = false;
   explicit TileAccess(LazyTiles* l) : lazy(l) {}
   ~TileAccess() {
     if (hits) lazy->AddHits(hits);
@@ -49,6 +52,7 @@ struct TileAccess {
   const void* Get(int64_t i) {
     if (i == index) return ptr;
     index = i;
+    if (release_on_switch) ReadSection::Refresh();
     if (i == failed) {
       ptr = nullptr;
       status = QueryStatus::kUnavailable;
@@ -460,6 +464,7 @@ void Surface::HeightsKernel(std::span<const Point2> points, std::span<double> ou
   if constexpr (kLazy) {
     ReadSection section;
     TileAccess acc(lazy_.get());
+    acc.release_on_switch = true;  // a batch through a world larger than the budget pins at most one tile
     for (size_t i = 0; i < n; ++i) {
       FaceSample face{};  // initialised: GCC cannot see that only kOk reads it
       dst[i] = Evaluate<Sample, kNormalize, false, true>(k, in[i].x, in[i].z, &face, &acc) == QueryStatus::kOk

@@ -88,6 +88,17 @@ void ReadSection::Enter() {
   std::atomic_thread_fence(std::memory_order_seq_cst);
 }
 
+void ReadSection::Refresh() {
+  ReaderState& r = t_reader;
+  if (r.depth != 1 || r.index < 0) return;
+  // Nothing evicted since this thread published its epoch: nothing to release
+  // (the common case costs one load, no fence).
+  const uint64_t now = g_epoch.load(std::memory_order_acquire);
+  if (now == g_readers[r.index].epoch.load(std::memory_order_relaxed)) return;
+  g_readers[r.index].epoch.store(now, std::memory_order_seq_cst);
+  std::atomic_thread_fence(std::memory_order_seq_cst);
+}
+
 void ReadSection::Leave() {
   ReaderState& r = t_reader;
   if (--r.depth > 0) return;

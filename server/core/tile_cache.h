@@ -239,6 +239,12 @@ class ReadSection {
   ReadSection(const ReadSection&) = delete;
   ReadSection& operator=(const ReadSection&) = delete;
 
+  // Call only where this thread holds no pointer into lazy tiles: lets tiles
+  // evicted since the section began be freed, so one long batch does not pin
+  // every tile it passed through. A no-op inside a nested section (an outer
+  // caller may still hold pointers).
+  static void Refresh();
+
  private:
   static void Enter();
   static void Leave();

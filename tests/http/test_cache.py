@@ -236,3 +236,62 @@ def test_every_route_answers_503_for_a_broken_tile(world, tmp_path):
         assert r.status_code == 200 and r.json()["results"][0]["elevation"] is not None
     finally:
         server.stop()
+
+
+@pytest.mark.parametrize("raw_type", ["u16le", "u16be"])  # memory-mapped; decoded into memory
+def test_resident_memory_stays_within_the_budget(tmp_path, raw_type):
+    """The process's resident set, not only the cache's own accounting: a
+    76 MB world read through an 8 MiB budget, every page of every tile
+    touched five times over, grows the lazy server by about the budget; the
+    eager server on the same world grows by the world (so the measure sees
+    tile memory at all)."""
+    tiles, size, budget_mb = 12, 513, 8
+    folder = tmp_path / raw_type
+    (folder / "tiles").mkdir(parents=True)
+    sample = (1000).to_bytes(2, "little" if raw_type == "u16le" else "big")
+    tile = sample * (size * size)  # one constant: every seam agrees
+    for r in range(tiles):
+        for c in range(tiles):
+            (folder / "tiles" / f"r{r}_c{c}.raw").write_bytes(tile)
+    world_bytes = tiles * tiles * len(tile)
+    (folder / "terrain.json").write_text(json.dumps({
+        "name": "huge", "cell_spacing": 1.0, "origin": {"x": 0, "z": 0}, "rows_run": "north",
+        "height": {"normalize": False},
+        "tiles": {"size": size, "rows": tiles, "cols": tiles, "pattern": "tiles/r{row}_c{col}.raw"},
+        "raw": {"type": raw_type}}))
+    # Two points in every 4 KiB page of every tile (rows run north: z = row).
+    step = size - 1
+    points = [(tc * step + 0.5 + (k % 7), tr * step + i + 0.25)
+              for tr in range(tiles) for tc in range(tiles) for k, i in enumerate(range(0, step, 2))]
+    body = tl.pack_points(points)
+    hdr = {"Content-Type": "application/octet-stream"}
+
+    def resident_after(*args):
+        """(RSS after one point, RSS after five rounds over every page), bytes."""
+        server, api = start(folder, "--threads", "2", *args)
+        try:
+            assert api.post("/v1/terrains/huge/heights", data=tl.pack_points([(1.0, 1.0)]), headers=hdr).ok
+            base = resident_kib(server.proc.pid)
+            for _ in range(5):
+                r = api.post("/v1/terrains/huge/heights", data=body, headers=hdr)
+                assert r.status_code == 200, r.text[:200]
+                assert set(tl.unpack_heights(r.content)) == {1000.0}
+            return base * 1024, resident_kib(server.proc.pid) * 1024
+        finally:
+            server.stop()
+
+    lazy_base, lazy = resident_after("--cache-mb", str(budget_mb))
+    _, eager = resident_after("--cache-mb", "0")
+    print(f"{raw_type}: world {world_bytes >> 20} MiB; lazy {lazy_base >> 20} -> {lazy >> 20} MiB, "
+          f"eager {eager >> 20} MiB")
+    assert eager - lazy_base > world_bytes * 0.6, "the eager server holds no more: the measure misses tiles"
+    assert lazy - lazy_base < (budget_mb << 20) + 2 * len(tile) + (12 << 20), \
+        f"the lazy server grew {(lazy - lazy_base) >> 20} MiB with a {budget_mb} MiB budget"
+
+
+def resident_kib(pid):
+    with open(f"/proc/{pid}/status") as f:
+        for line in f:
+            if line.startswith("VmRSS:"):
+                return int(line.split()[1])
+    raise AssertionError("no VmRSS")

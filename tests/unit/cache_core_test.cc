@@ -47,7 +47,10 @@ class TestProvider final : public TileProvider {
           live_bytes.fetch_sub(v->size());
           delete v;
         });
-    live_bytes.fetch_add(copy->size());
+    const int64_t live = live_bytes.fetch_add(copy->size()) + int64_t(copy->size());
+    int64_t peak = peak_live_bytes.load();
+    while (live > peak && !peak_live_bytes.compare_exchange_weak(peak, live)) {
+    }
     const void* data = copy->data();
     return Tile(src.type(), src.width(), src.height(), std::move(copy), data, src.label());
   }
@@ -57,6 +60,7 @@ class TestProvider final : public TileProvider {
   mutable std::atomic<int> calls{0};
   mutable std::atomic<int> destroyed{0};
   mutable std::atomic<int64_t> live_bytes{0};
+  mutable std::atomic<int64_t> peak_live_bytes{0};  // the most tile bytes alive at once
   std::atomic<int64_t> fail_index{-1};
   std::atomic<int> delay_ms{0};
 
@@ -292,6 +296,29 @@ TEST(CacheCoreTest, EvictedTileOutlivesReadersInASection) {
   EXPECT_EQ(w.provider->destroyed.load(), 2);
   EXPECT_EQ(w.cache->stats().bytes_retired, 0u);
   EXPECT_EQ(w.provider->live_bytes.load(), int64_t(w.tile_bytes));
+}
+
+// One batch that walks the whole world: the tiles it evicts on the way are
+// freed as it goes (its read section moves on at each tile switch), not kept
+// until the batch ends. Before, one such request held the whole world.
+TEST(CacheCoreTest, OneBatchThroughTheWorldPinsAtMostTheBudget) {
+  World w = MakeWorld(6, 33, 2, 23);  // 36 tiles, budget 2
+  std::vector<Point2> pts;
+  const Bounds b = w.eager.bounds();
+  const double dx = (b.max_x - b.min_x) / 6, dz = (b.max_z - b.min_z) / 6;
+  for (int r = 0; r < 6; ++r) {
+    for (int c = 0; c < 6; ++c) {
+      for (int k = 0; k < 5; ++k) pts.push_back({b.min_x + (c + 0.2 + 0.1 * k) * dx, b.max_z - (r + 0.5) * dz});
+    }
+  }
+  std::vector<double> got(pts.size()), want(pts.size());
+  w.lazy.Heights(pts, got);
+  w.eager.Heights(pts, want);
+  for (size_t i = 0; i < pts.size(); ++i) ASSERT_TRUE(SameAnswer(got[i], want[i])) << i;
+  EXPECT_EQ(w.provider->calls.load(), 36);
+  // Budget (2) + the tile being loaded + one evicted but not yet reclaimed.
+  EXPECT_LE(w.provider->peak_live_bytes.load(), int64_t(4 * w.tile_bytes));
+  EXPECT_LE(w.cache->stats().bytes_retired, 2 * w.tile_bytes);
 }
 
 TEST(CacheCoreTest, DestroyingALazySurfaceReleasesItsTiles) {
