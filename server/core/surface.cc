@@ -112,9 +112,23 @@ inline CellPoint LocateIn(const KernelView& k, double x, double z) {
   // The far east column and far south row belong to the last cell (s or t = 1).
   // c and d are clamped to >= 0 here, so truncation is floor (and cheaper
   // than a libm call).
-  const int64_t col = std::min(int64_t(c), k.cols - 2);
-  const int64_t row = std::min(int64_t(d), k.rows - 2);
-  return {QueryStatus::kOk, row, col, c - double(col), d - double(row)};
+  int64_t col = std::min(int64_t(c), k.cols - 2);
+  int64_t row = std::min(int64_t(d), k.rows - 2);
+  double s = c - double(col), t = d - double(row);
+  // A point within eps of a grid line is on it: decimal coordinates (a
+  // lat/lon typed by a person) rarely land exactly on a sample, and there the
+  // answer should be the stored sample itself, not one 1e-12 off it.
+  if (s < eps) {
+    s = 0;
+  } else if (s > 1 - eps) {
+    if (col < k.cols - 2) ++col, s = 0; else s = 1;
+  }
+  if (t < eps) {
+    t = 0;
+  } else if (t > 1 - eps) {
+    if (row < k.rows - 2) ++row, t = 0; else t = 1;
+  }
+  return {QueryStatus::kOk, row, col, s, t};
 }
 
 inline bool UsesBC(const KernelView& k, int64_t row, int64_t col) {

@@ -117,12 +117,21 @@ class Grid:
         # Closed bounds: the far edge belongs to the last cell.
         row = min(math.floor(d), self.rows - 2)
         col = min(math.floor(c), self.cols - 2)
+        s, t = c - col, d - row
+        # Within eps of a grid line is on it (so a sample is hit exactly from
+        # decimal coordinates); the server does the same.
+        if s < eps:
+            s = 0.0
+        elif s > 1 - eps:
+            col, s = (col + 1, 0.0) if col < self.cols - 2 else (col, 1.0)
+        if t < eps:
+            t = 0.0
+        elif t > 1 - eps:
+            row, t = (row + 1, 0.0) if row < self.rows - 2 else (row, 1.0)
         if self.tile_size and self.holes:
             step = self.tile_size - 1
             if (row // step, col // step) in self.holes:
                 return None
-        s = c - col
-        t = d - row
         A = self.value(row, col)
         B = self.value(row, col + 1)
         C = self.value(row + 1, col)

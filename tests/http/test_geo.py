@@ -197,7 +197,7 @@ def test_jacksboro_heights_at_sample_centres_are_the_dem_samples(geo):
         body = ok_json(get_height(api, "jacksboro", lat=repr(lat), lon=repr(lon)))
         assert set(body) == {"x", "z", "height", "lat", "lon"}, body
         want = values[i * DEM_COLS + j]
-        assert abs(body["height"] - want) <= 1e-6, (i, j, body, want)
+        assert body["height"] == want, (i, j, body, want)  # exactly the stored sample
         assert body["lat"] == lat and body["lon"] == lon
         assert abs(body["x"] - lon) < 1e-12 and abs(body["z"] - lat) < 1e-12
 
@@ -205,7 +205,7 @@ def test_jacksboro_heights_at_sample_centres_are_the_dem_samples(geo):
 def test_jacksboro_xz_queries_also_return_lat_lon(geo):
     lat, lon = sample_latlon(120, 240)
     body = ok_json(get_height(geo["api"], "jacksboro", x=repr(lon), z=repr(lat)))
-    assert abs(body["height"] - geo["dem"][120 * DEM_COLS + 240]) <= 1e-6
+    assert body["height"] == geo["dem"][120 * DEM_COLS + 240]
     assert body["lat"] == lat and body["lon"] == lon
 
 
@@ -267,6 +267,8 @@ def test_batch_lat_lon_equals_single_gets(geo):
         else:
             assert ok_json(r)["height"] == h, (lat, lon)
     assert heights[len(pts):] == [None] * len(far)
+    # At sample centres the batch, like the single GET, gives the stored samples exactly.
+    assert heights[:len(SAMPLES)] == [geo["dem"][i * DEM_COLS + j] for i, j in SAMPLES]
 
 
 # ---------------------------------------------------------------- metadata

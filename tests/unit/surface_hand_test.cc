@@ -175,6 +175,41 @@ const NormalCase kNormalCases[] = {
     {"bc ABC dx=2 dz=0.5", Triangulation::kBC, 2, 0.5, 0.25, 0.25, 0.5, -4},
 };
 
+// Decimal coordinates of a sample (a lat/lon typed by a person) miss it by
+// ~1e-12 cells; within kBoundsEpsilonCells of a grid line the point is on
+// it, so the answer is the stored sample itself, bit for bit. Farther off
+// it is interpolated as usual.
+TEST(SurfaceHand, PointsWithinEpsilonOfASampleGiveTheSampleExactly) {
+  // Irrational spacing: x = origin + j*dx is inexact, as in degree grids.
+  const double dx = 1.0 / 1200.0, dz = 1.0 / 1200.0;
+  std::vector<double> heights(9);
+  for (size_t i = 0; i < 9; ++i) heights[i] = 100.1 + 7.3 * double(i) + 0.01 * double(i * i);
+  SurfaceSpec spec;
+  spec.layout = Layout(1, 1, 3, 3);
+  spec.frame = CentredFrame(3, 3, dx, dz);
+  std::vector<std::optional<Tile>> tiles;
+  tiles.push_back(MakeTile(SampleType::kF32, 3, 3, heights, "eps.r32"));
+  Result<Surface> made = Surface::Create(spec, std::move(tiles));
+  ASSERT_TRUE(made.ok());
+  const Surface& s = made.value();
+  const double x0 = -dx, z0 = dz;  // sample (0, 0) when centred
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      const float stored = float(heights[size_t(i) * 3 + size_t(j)]);
+      for (double off : {0.0, 3e-10, -3e-10}) {  // cells
+        const double x = x0 + (j + off) * dx, z = z0 - (i - off) * dz;
+        const HeightQuery q = s.Height(x, z);
+        ASSERT_EQ(q.status, QueryStatus::kOk) << i << "," << j;
+        EXPECT_EQ(q.height, double(stored)) << "sample " << i << "," << j << " offset " << off;
+      }
+    }
+  }
+  // 1e-6 cells off a sample is a different point: interpolated, not snapped.
+  const HeightQuery near = s.Height(x0 + 1e-6 * dx, z0);
+  EXPECT_NE(near.height, double(float(heights[0])));
+  EXPECT_NEAR(near.height, double(float(heights[0])), 1e-3);
+}
+
 TEST(SurfaceHand, NormalsAndSlopesMatchTheFaceGradientWorkedByHand) {
   for (const NormalCase& c : kNormalCases) {
     SCOPED_TRACE(c.what);
