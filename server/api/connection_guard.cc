@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <sys/epoll.h>
 #include <sys/eventfd.h>
+#include <sys/ioctl.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -25,7 +26,7 @@ struct ConnectionGuard::Connection {
   // What the connection is doing, and when that must be done (0: no
   // deadline, while a request is handled and its answer written; those are
   // the server's time, bounded for the client by the write timeout).
-  std::atomic<Phase> phase{Phase::kHeaders};
+  std::atomic<Phase> phase{Phase::kQueued};
   std::atomic<int64_t> deadline{0};
 };
 
@@ -115,12 +116,22 @@ void ConnectionGuard::WaitingRoomLoop() {
     }
     std::lock_guard lock(mutex_);
     if (stopping_) {
-      // Waiting connections get a worker only to be closed by their owner;
-      // idle keep-alive ones wake from their wait with end-of-file.
+      // Closed now: connections that have sent nothing (waiting) and idle
+      // keep-alive ones, unless a request has begun to arrive on them. The
+      // rest are requests in flight: they finish.
       for (Connection* c : connections_) {
         if (c->socket < 0) continue;
-        const bool idle = c->phase.load(std::memory_order_relaxed) == Phase::kHeaders;
-        if (!c->waiting && !idle) continue;  // a request in flight: let it finish
+        const Phase phase = c->phase.load(std::memory_order_relaxed);
+        if (!c->waiting && phase != Phase::kIdle) continue;
+        int pending = 0;
+        if (ioctl(c->socket, FIONREAD, &pending) == 0 && pending > 0) {
+          if (c->waiting) {
+            epoll_ctl(epoll_fd_, EPOLL_CTL_DEL, c->socket, nullptr);
+            c->waiting = false;
+            queue_.push_back(c);
+          }
+          continue;
+        }
         counters_->closed_at_stop.fetch_add(1, std::memory_order_relaxed);  // counted first: the client may look
         ::shutdown(c->socket, SHUT_RDWR);
         if (c->waiting) {
@@ -276,7 +287,7 @@ void ConnectionGuard::OnResponseWritten() {
     c->deadline.store(0, std::memory_order_relaxed);
     return;
   }
-  c->phase.store(Phase::kHeaders, std::memory_order_relaxed);
+  c->phase.store(Phase::kIdle, std::memory_order_relaxed);
   c->deadline.store(Now() + c->idle_allowance, std::memory_order_relaxed);
 }
 

@@ -91,7 +91,8 @@ class ConnectionGuard {
   static void CloseAfterAnswer();
 
  private:
-  enum class Phase : uint8_t { kHeaders, kHandling, kBody };
+  // kIdle: waiting for the next keep-alive request after an answer.
+  enum class Phase : uint8_t { kQueued, kHeaders, kHandling, kBody, kIdle };
   struct Connection;
   static thread_local Connection* current_;  // the connection this worker serves
   using Clock = std::chrono::steady_clock;

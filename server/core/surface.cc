@@ -143,66 +143,138 @@ inline bool UsesBC(const KernelView& k, int64_t row, int64_t col) {
   return true;
 }
 
-// Steps 2-4 of the seed for one point. With kGradient the face's slope along
-// s and t is filled in too.
-template <typename Sample, bool kNormalize, bool kGradient, bool kLazy>
-inline QueryStatus Evaluate(const KernelView& k, double x, double z, FaceSample* out, TileAccess* acc) {
-  const CellPoint p = LocateIn(k, x, z);
-  if (p.status != QueryStatus::kOk) return p.status;
-  // The usual 2^n + 1 tiles make the tile index a shift, not a division.
-  const int64_t tile_row = k.tile_shift_rows >= 0 ? p.row >> k.tile_shift_rows : p.row / k.tile_step_rows;
-  const int64_t tile_col = k.tile_shift_cols >= 0 ? p.col >> k.tile_shift_cols : p.col / k.tile_step_cols;
-  const void* tile;
-  if constexpr (kLazy) {
-    tile = acc->Get(tile_row * k.tile_cols + tile_col);
-    if (tile == nullptr) return acc->status;
-  } else {
-    (void)acc;
-    tile = k.tiles[tile_row * k.tile_cols + tile_col];
-    if (tile == nullptr) return QueryStatus::kNoData;
-  }
-  const int64_t local_row = p.row - tile_row * k.tile_step_rows;
-  const int64_t local_col = p.col - tile_col * k.tile_step_cols;
-  const Sample* a_ptr = static_cast<const Sample*>(tile) + local_row * k.tile_width + local_col;
-  const Sample* c_ptr = a_ptr + k.tile_width;
-  const double s = p.s, t = p.t;
+// The cell's triangles: with the B-C diagonal the upper one is ABC (s + t <= 1)
+// and the lower DCB; with the A-D diagonal the upper one is ABD (s >= t) and
+// the lower ADC.
+inline bool InUpperTriangle(bool bc, double s, double t) { return bc ? s + t <= 1.0 : s >= t; }
+// On the cell's diagonal, within the grid-line tolerance (LocateIn snaps the
+// edges; a diagonal cannot be snapped without moving the point).
+inline bool OnDiagonal(bool bc, double s, double t) {
+  return std::fabs(bc ? s + t - 1.0 : s - t) <= Surface::kBoundsEpsilonCells;
+}
 
-  // Only the three corners of the chosen triangle are decoded and checked: a
-  // no-data sample makes holes of the triangles that touch it, and no more.
-  if (UsesBC(k, p.row, p.col)) {
-    if (s + t <= 1.0) {  // upper triangle ABC
+// Step 4 of the seed on one triangle of the cell whose A sample is a_ptr[0]
+// (C is c_ptr[0]). Only its three corners are decoded and checked: a no-data
+// sample makes holes of the triangles that touch it, and no more. With
+// kGradient the face's slope along s and t is filled in too.
+template <typename Sample, bool kNormalize, bool kGradient>
+inline bool TriangleHeight(const KernelView& k, const Sample* a_ptr, const Sample* c_ptr, bool bc, bool upper,
+                           double s, double t, FaceSample* out) {
+  if (bc) {
+    if (upper) {  // ABC
       const Sample ra = a_ptr[0], rb = a_ptr[1], rc = c_ptr[0];
-      if (IsNoData(ra, k) || IsNoData(rb, k) || IsNoData(rc, k)) return QueryStatus::kNoData;
+      if (IsNoData(ra, k) || IsNoData(rb, k) || IsNoData(rc, k)) return false;
       const double A = Decode<Sample, kNormalize>(ra, k), B = Decode<Sample, kNormalize>(rb, k),
                    C = Decode<Sample, kNormalize>(rc, k);
       out->height = A + s * (B - A) + t * (C - A);
       if constexpr (kGradient) { out->dy_ds = B - A; out->dy_dt = C - A; }
-    } else {  // lower triangle DCB
+    } else {  // DCB
       const Sample rb = a_ptr[1], rc = c_ptr[0], rd = c_ptr[1];
-      if (IsNoData(rb, k) || IsNoData(rc, k) || IsNoData(rd, k)) return QueryStatus::kNoData;
+      if (IsNoData(rb, k) || IsNoData(rc, k) || IsNoData(rd, k)) return false;
       const double B = Decode<Sample, kNormalize>(rb, k), C = Decode<Sample, kNormalize>(rc, k),
                    D = Decode<Sample, kNormalize>(rd, k);
       out->height = D + (1.0 - s) * (C - D) + (1.0 - t) * (B - D);
       if constexpr (kGradient) { out->dy_ds = D - C; out->dy_dt = D - B; }
     }
   } else {
-    if (s >= t) {  // upper-right triangle ABD
+    if (upper) {  // ABD
       const Sample ra = a_ptr[0], rb = a_ptr[1], rd = c_ptr[1];
-      if (IsNoData(ra, k) || IsNoData(rb, k) || IsNoData(rd, k)) return QueryStatus::kNoData;
+      if (IsNoData(ra, k) || IsNoData(rb, k) || IsNoData(rd, k)) return false;
       const double A = Decode<Sample, kNormalize>(ra, k), B = Decode<Sample, kNormalize>(rb, k),
                    D = Decode<Sample, kNormalize>(rd, k);
       out->height = A + s * (B - A) + t * (D - B);
       if constexpr (kGradient) { out->dy_ds = B - A; out->dy_dt = D - B; }
-    } else {  // lower-left triangle ADC
+    } else {  // ADC
       const Sample ra = a_ptr[0], rc = c_ptr[0], rd = c_ptr[1];
-      if (IsNoData(ra, k) || IsNoData(rc, k) || IsNoData(rd, k)) return QueryStatus::kNoData;
+      if (IsNoData(ra, k) || IsNoData(rc, k) || IsNoData(rd, k)) return false;
       const double A = Decode<Sample, kNormalize>(ra, k), C = Decode<Sample, kNormalize>(rc, k),
                    D = Decode<Sample, kNormalize>(rd, k);
       out->height = A + s * (D - C) + t * (C - A);
       if constexpr (kGradient) { out->dy_ds = D - C; out->dy_dt = C - A; }
     }
   }
-  return QueryStatus::kOk;
+  return true;
+}
+
+// The A sample of cell (row, col) in its tile, or null for a tile that is a
+// hole (or could not be loaded: the status says which).
+template <typename Sample, bool kLazy>
+inline const Sample* CellSamples(const KernelView& k, int64_t row, int64_t col, TileAccess* acc, QueryStatus* why) {
+  // The usual 2^n + 1 tiles make the tile index a shift, not a division.
+  const int64_t tile_row = k.tile_shift_rows >= 0 ? row >> k.tile_shift_rows : row / k.tile_step_rows;
+  const int64_t tile_col = k.tile_shift_cols >= 0 ? col >> k.tile_shift_cols : col / k.tile_step_cols;
+  const void* tile;
+  if constexpr (kLazy) {
+    tile = acc->Get(tile_row * k.tile_cols + tile_col);
+    if (tile == nullptr) *why = acc->status;
+  } else {
+    (void)acc;
+    tile = k.tiles[tile_row * k.tile_cols + tile_col];
+    if (tile == nullptr) *why = QueryStatus::kNoData;
+  }
+  if (tile == nullptr) return nullptr;
+  const int64_t local_row = row - tile_row * k.tile_step_rows;
+  const int64_t local_col = col - tile_col * k.tile_step_cols;
+  return static_cast<const Sample*>(tile) + local_row * k.tile_width + local_col;
+}
+
+// A point on the boundary of a triangle that is a hole may still be on the
+// mesh: the edge or vertex it lies on belongs to a complete neighbour too
+// (the cell's other triangle, or a triangle of the cell west, north or
+// north-west of it), and is drawn. Heights agree along shared edges, so the
+// first complete triangle that contains the point answers. Rare: taken only
+// after a hole was met.
+template <typename Sample, bool kNormalize, bool kGradient, bool kLazy>
+QueryStatus EvaluateOnHoleBoundary(const KernelView& k, const CellPoint& p, FaceSample* out, TileAccess* acc,
+                                   QueryStatus why) {
+  struct Candidate {
+    int64_t row, col;
+    double s, t;
+  };
+  Candidate cells[4];
+  int n = 0;
+  cells[n++] = {p.row, p.col, p.s, p.t};
+  if (p.s == 0 && p.col > 0) cells[n++] = {p.row, p.col - 1, 1.0, p.t};
+  if (p.t == 0 && p.row > 0) cells[n++] = {p.row - 1, p.col, p.s, 1.0};
+  if (p.s == 0 && p.t == 0 && p.row > 0 && p.col > 0) cells[n++] = {p.row - 1, p.col - 1, 1.0, 1.0};
+  for (int i = 0; i < n; ++i) {
+    const Candidate& c = cells[i];
+    QueryStatus tile_status = QueryStatus::kNoData;
+    const Sample* a_ptr = CellSamples<Sample, kLazy>(k, c.row, c.col, acc, &tile_status);
+    if (a_ptr == nullptr) {
+      if (tile_status == QueryStatus::kUnavailable) why = tile_status;
+      continue;
+    }
+    const bool bc = UsesBC(k, c.row, c.col);
+    const bool on_diagonal = OnDiagonal(bc, c.s, c.t);
+    for (const bool upper : {true, false}) {
+      // Closed triangles: the diagonal and the cell's edges belong to both sides.
+      if (!on_diagonal && InUpperTriangle(bc, c.s, c.t) != upper) continue;
+      if (TriangleHeight<Sample, kNormalize, kGradient>(k, a_ptr, a_ptr + k.tile_width, bc, upper, c.s, c.t, out)) {
+        return QueryStatus::kOk;
+      }
+    }
+  }
+  return why;
+}
+
+// Steps 2-4 of the seed for one point.
+template <typename Sample, bool kNormalize, bool kGradient, bool kLazy>
+inline QueryStatus Evaluate(const KernelView& k, double x, double z, FaceSample* out, TileAccess* acc) {
+  const CellPoint p = LocateIn(k, x, z);
+  if (p.status != QueryStatus::kOk) return p.status;
+  QueryStatus why = QueryStatus::kNoData;
+  const Sample* a_ptr = CellSamples<Sample, kLazy>(k, p.row, p.col, acc, &why);
+  const bool bc = UsesBC(k, p.row, p.col);
+  if (a_ptr != nullptr &&
+      TriangleHeight<Sample, kNormalize, kGradient>(k, a_ptr, a_ptr + k.tile_width, bc,
+                                                    InUpperTriangle(bc, p.s, p.t), p.s, p.t, out)) {
+    return QueryStatus::kOk;
+  }
+  if (why == QueryStatus::kUnavailable) return why;  // 503, whatever the neighbours say
+  const bool on_boundary = p.s == 0 || p.t == 0 || p.s == 1 || p.t == 1 || OnDiagonal(bc, p.s, p.t);
+  if (!on_boundary) return QueryStatus::kNoData;
+  return EvaluateOnHoleBoundary<Sample, kNormalize, kGradient, kLazy>(k, p, out, acc, why);
 }
 
 // Calls fn.template operator()<Sample, kNormalize>() for the surface's sample

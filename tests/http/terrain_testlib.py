@@ -33,6 +33,14 @@ def server_binary() -> str:
     return path
 
 
+def server_is_sanitized() -> bool:
+    """True for a terrain-server built with ASan or TSan: its resident memory
+    then includes shadow memory and ASan's quarantine of freed blocks, so RSS
+    checks do not apply."""
+    out = subprocess.run(["ldd", server_binary()], capture_output=True, text=True).stdout
+    return "libasan" in out or "libtsan" in out
+
+
 # --------------------------------------------------------------------------
 # Terrains
 
@@ -99,8 +107,10 @@ class Grid:
             return (r / NORMALIZE_MAX[self.raw_type]) * self.scale + self.offset
         return r * self.scale + self.offset
 
-    def height(self, x: float, z: float):
-        """The seed's height at (x, z): a float, or None (out of bounds, no data, invalid)."""
+    def locate(self, x: float, z: float):
+        """(row, col, s, t) of the cell the seed's rule puts (x, z) in, after
+        the grid-line snap (within eps of a line is on it, as the server does,
+        so a sample is hit exactly from decimal coordinates); None outside."""
         if not (math.isfinite(x) and math.isfinite(z)):
             return None
         # Step 1: local space -> cell space.
@@ -118,8 +128,6 @@ class Grid:
         row = min(math.floor(d), self.rows - 2)
         col = min(math.floor(c), self.cols - 2)
         s, t = c - col, d - row
-        # Within eps of a grid line is on it (so a sample is hit exactly from
-        # decimal coordinates); the server does the same.
         if s < eps:
             s = 0.0
         elif s > 1 - eps:
@@ -128,6 +136,53 @@ class Grid:
             t = 0.0
         elif t > 1 - eps:
             row, t = (row + 1, 0.0) if row < self.rows - 2 else (row, 1.0)
+        return row, col, s, t
+
+    def face(self, x: float, z: float):
+        """(row, col, s, t, bc, upper): the drawn triangle whose height answers
+        at (x, z), or None (outside, or only holes there). The seed's triangle
+        first; on the boundary of a hole, a drawn neighbour that contains the
+        point (same order as the server: the cell's other triangle on its
+        diagonal, then the cells west, north, north-west)."""
+        cell = self.locate(x, z)
+        if cell is None:
+            return None
+        row, col, s, t = cell
+        eps = BOUNDS_EPS_CELLS
+        bc = self._uses_bc(row, col)
+        upper = s + t <= 1.0 if bc else s >= t
+        if self._triangle(row, col, s, t, bc, upper) is not None:
+            return row, col, s, t, bc, upper
+        on_diag = lambda bc_, s_, t_: abs((s_ + t_ - 1.0) if bc_ else (s_ - t_)) <= eps  # noqa: E731
+        if not (s in (0.0, 1.0) or t in (0.0, 1.0) or on_diag(bc, s, t)):
+            return None
+        cells = [(row, col, s, t)]
+        if s == 0 and col > 0:
+            cells.append((row, col - 1, 1.0, t))
+        if t == 0 and row > 0:
+            cells.append((row - 1, col, s, 1.0))
+        if s == 0 and t == 0 and row > 0 and col > 0:
+            cells.append((row - 1, col - 1, 1.0, 1.0))
+        for r, c_, s_, t_ in cells:
+            bc_ = self._uses_bc(r, c_)
+            up = s_ + t_ <= 1.0 if bc_ else s_ >= t_
+            for tri in (True, False):
+                if not on_diag(bc_, s_, t_) and tri != up:
+                    continue
+                if self._triangle(r, c_, s_, t_, bc_, tri) is not None:
+                    return r, c_, s_, t_, bc_, tri
+        return None
+
+    def height(self, x: float, z: float):
+        """The seed's height at (x, z): a float, or None (out of bounds, no data, invalid)."""
+        f = self.face(x, z)
+        return None if f is None else self._triangle(*f)
+
+    def _uses_bc(self, row, col):
+        return self.triangulation == "bc" or (self.triangulation == "alternating" and (row + col) % 2 == 0)
+
+    def _triangle(self, row, col, s, t, bc, upper):
+        """The seed's step 4 on one triangle of cell (row, col); None if it is a hole."""
         if self.tile_size and self.holes:
             step = self.tile_size - 1
             if (row // step, col // step) in self.holes:
@@ -136,16 +191,15 @@ class Grid:
         B = self.value(row, col + 1)
         C = self.value(row + 1, col)
         D = self.value(row + 1, col + 1)
-        bc = self.triangulation == "bc" or (self.triangulation == "alternating" and (row + col) % 2 == 0)
         if bc:
-            if s + t <= 1.0:  # upper triangle ABC
+            if upper:  # ABC
                 if A is None or B is None or C is None:
                     return None
                 return A + s * (B - A) + t * (C - A)
-            if B is None or C is None or D is None:  # lower triangle DCB
+            if B is None or C is None or D is None:  # DCB
                 return None
             return D + (1.0 - s) * (C - D) + (1.0 - t) * (B - D)
-        if s >= t:  # ABD (the A-D diagonal)
+        if upper:  # ABD (the A-D diagonal)
             if A is None or B is None or D is None:
                 return None
             return A + s * (B - A) + t * (D - B)
@@ -383,19 +437,7 @@ def run_cli(args, timeout=30.0, cwd=None):
 
 def _cell_of(grid: Grid, x: float, z: float):
     """(row, col, s, t) of the cell the seed's rule puts (x, z) in, or None outside."""
-    if not (math.isfinite(x) and math.isfinite(z)):
-        return None
-    c = (x + 0.5 * grid.width) / grid.dx
-    d = (z - 0.5 * grid.depth) / -grid.dz
-    max_c, max_d = float(grid.cols - 1), float(grid.rows - 1)
-    eps = BOUNDS_EPS_CELLS
-    if c < -eps or d < -eps or c > max_c + eps or d > max_d + eps:
-        return None
-    c = min(max(c, 0.0), max_c)
-    d = min(max(d, 0.0), max_d)
-    row = min(math.floor(d), grid.rows - 2)
-    col = min(math.floor(c), grid.cols - 2)
-    return row, col, c - col, d - row
+    return grid.locate(x, z)
 
 
 def cell_uses_bc(grid: Grid, row: int, col: int) -> bool:
@@ -429,14 +471,12 @@ def cell_faces(grid: Grid, row: int, col: int):
 
 def face_at(grid: Grid, x: float, z: float):
     """The rendered triangle (3 world vertices) whose height the seed's rule gives at (x, z), or None."""
-    cell = _cell_of(grid, x, z)
-    if cell is None:
+    f = grid.face(x, z)
+    if f is None:
         return None
-    row, col, s, t = cell
+    row, col, _, _, _, upper = f
     first, second = cell_faces(grid, row, col)
-    if cell_uses_bc(grid, row, col):
-        return first if s + t <= 1.0 else second
-    return first if s >= t else second
+    return first if upper else second
 
 
 def _sub(a, b):

@@ -238,6 +238,7 @@ def test_every_route_answers_503_for_a_broken_tile(world, tmp_path):
         server.stop()
 
 
+@pytest.mark.skipif(tl.server_is_sanitized(), reason="RSS includes sanitizer shadow memory and quarantine")
 @pytest.mark.parametrize("raw_type", ["u16le", "u16be"])  # memory-mapped; decoded into memory
 def test_resident_memory_stays_within_the_budget(tmp_path, raw_type):
     """The process's resident set, not only the cache's own accounting: a

@@ -54,10 +54,16 @@ const TriangleCase kTriangles[] = {
     {"bc cell(1,1) DCB has height", Triangulation::kBC, 1.75, -1.75, 7.75},
     {"bc the hole vertex itself", Triangulation::kBC, 1.0, -1.0, std::nullopt},
     {"bc data vertex (0,0) is in cell (0,0)'s ABC", Triangulation::kBC, 0.0, 0.0, 1.0},
-    // Observed and pinned: a data vertex is answered by the cell floor() picks
-    // (the one it is the A corner of), so vertex (0,1) = 2 is no_data because
-    // cell (0,1)'s ABC touches the hole, although cell (0,0)'s drawn ABC ends there.
-    {"bc data vertex (0,1) answered by cell (0,1)'s ABC -> no_data", Triangulation::kBC, 1.0, 0.0, std::nullopt},
+    // A data vertex or edge is on the mesh if any complete triangle has it:
+    // vertex (0,1) = 2 is cell (0,1)'s A (its ABC touches the hole) but also
+    // the end of cell (0,0)'s drawn ABC.
+    {"bc data vertex (0,1): cell (0,0)'s ABC ends there", Triangulation::kBC, 1.0, 0.0, 2.0},
+    {"bc data vertex (1,0): cell (0,0)'s ABC ends there", Triangulation::kBC, 0.0, -1.0, 3.0},
+    // Vertex (2,1) = 6 falls in cell (1,1) at s = 0, t = 1: on its diagonal, so DCB has it.
+    {"bc data vertex (2,1): cell (1,1)'s DCB", Triangulation::kBC, 1.0, -2.0, 6.0},
+    // The edge (0,1)-(1,1) ends at the hole: every triangle along it touches it.
+    {"bc edge into the hole vertex is not drawn", Triangulation::kBC, 1.0, -0.25, std::nullopt},
+    {"bc diagonal of cell (0,1) touches the hole", Triangulation::kBC, 1.5, -0.5, std::nullopt},
     {"bc point just west of vertex (0,1) is in cell (0,0)'s ABC", Triangulation::kBC, 0.999, 0.0, 1.999},
     // ad: every face of cells (0,0) and (1,1) contains A-D, so touches the centre;
     // cell (0,1): ABD = {(0,1),(0,2),(1,2)} misses it: A=2 B=4 D=9, s=.75 t=.25: 2 + .75*2 + .25*5.

@@ -119,7 +119,7 @@ TEST_P(SurfaceVsOracle, HeightsNormalsAndStatusesMatchTheMesh) {
     if (truth.drawn_hits.empty()) {  // only holes under the point
       EXPECT_EQ(q.status, QueryStatus::kNoData) << QueryStatusName(q.status);
     }
-    if (!truth.touches_hole) {  // only drawn faces under the point
+    if (!truth.drawn_hits.empty()) {  // a drawn face under the point (maybe a hole beside it, on an edge)
       EXPECT_EQ(q.status, QueryStatus::kOk) << QueryStatusName(q.status);
     }
     if (q.status == QueryStatus::kNoData) {

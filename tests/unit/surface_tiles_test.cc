@@ -135,8 +135,8 @@ TEST(SurfaceTiles, MissingTileIsNoDataInsideAndAgreesWithTheMeshAround) {
       EXPECT_EQ(q.status, QueryStatus::kOutOfBounds);
     } else if (truth.drawn_hits.empty()) {
       EXPECT_EQ(q.status, QueryStatus::kNoData);
-    } else if (!truth.touches_hole) {
-      EXPECT_EQ(q.status, QueryStatus::kOk);
+    } else {
+      EXPECT_EQ(q.status, QueryStatus::kOk);  // drawn, even on an edge the hole shares
     }
     if (q.status == QueryStatus::kOk) {
       bool any = false;
@@ -146,13 +146,10 @@ TEST(SurfaceTiles, MissingTileIsNoDataInsideAndAgreesWithTheMeshAround) {
   }
 }
 
-// Observed and pinned: a point on the edge a hole shares with a present tile
-// is answered by the cell that floor(c), floor(d) picks, i.e. the cell east
-// of / south of the line. So the hole's west and north edges (which lie in the
-// hole's cells) are no_data, while its south edge lies in the present tile
-// below and has height; the hole's vertices on that edge keep their
-// VertexHeight from the present tile. Height, Heights and SurfaceAt agree.
-TEST(SurfaceTiles, EdgesSharedWithAHoleFollowTheFloorRuleDeterministically) {
+// An edge between a present tile and a missing one is drawn by the present
+// tile's triangles, so points on it have that tile's heights; points off it,
+// inside the hole, have none. Height, Heights and SurfaceAt agree.
+TEST(SurfaceTiles, EdgesSharedWithAHoleAreDrawnFromThePresentTile) {
   const HoleWorld w = MakeHoleWorld();
   Result<Surface> s = Surface::Create(w.spec, CutIntoTiles(w.grid, SampleType::kU16, w.spec.layout, w.missing));
   ASSERT_TRUE(s.ok());
@@ -163,8 +160,9 @@ TEST(SurfaceTiles, EdgesSharedWithAHoleFollowTheFloorRuleDeterministically) {
     QueryStatus expected;
   };
   const EdgeCase cases[] = {
-      {"west edge of the hole (seam x = 4, inside tile (0,0)'s span)", 4.0, -1.5, QueryStatus::kNoData},
-      {"west edge of the hole at a vertex", 4.0, -2.0, QueryStatus::kNoData},
+      {"west edge of the hole (seam x = 4, drawn by tile (0,0))", 4.0, -1.5, QueryStatus::kOk},
+      {"west edge of the hole at a vertex", 4.0, -2.0, QueryStatus::kOk},
+      {"just east of the seam, in the hole", 4.001, -1.5, QueryStatus::kNoData},
       {"tile corner (4, 4): cell (4,4) is in present tile (1,1)", 4.0, -4.0, QueryStatus::kOk},
       {"south edge of the hole (seam z = -4), in tile (1,1)", 6.5, -4.0, QueryStatus::kOk},
       {"south edge of the hole at a vertex", 6.0, -4.0, QueryStatus::kOk},
@@ -182,6 +180,8 @@ TEST(SurfaceTiles, EdgesSharedWithAHoleFollowTheFloorRuleDeterministically) {
     EXPECT_EQ(Bits(out), Bits(q.height));
   }
   EXPECT_EQ(s->Height(6.0, -4.0).height, decoded(4, 6));
+  EXPECT_EQ(s->Height(4.0, -2.0).height, decoded(2, 4));  // the seam vertex, from tile (0,0)
+  EXPECT_NEAR(s->Height(4.0, -1.5).height, 0.5 * (decoded(1, 4) + decoded(2, 4)), 1e-12);
   // Vertices on the hole's edges still have data from the present tile.
   EXPECT_EQ(s->VertexHeight(2, 4), decoded(2, 4));  // west edge, held by tile (0,0)
   EXPECT_EQ(s->VertexHeight(4, 6), decoded(4, 6));  // south edge, held by tile (1,1)
