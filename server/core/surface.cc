@@ -109,24 +109,27 @@ inline CellPoint LocateIn(const KernelView& k, double x, double z) {
   }
   c = std::clamp(c, 0.0, k.max_c);
   d = std::clamp(d, 0.0, k.max_d);
-  // The far east column and far south row belong to the last cell (s or t = 1).
   // c and d are clamped to >= 0 here, so truncation is floor (and cheaper
-  // than a libm call).
+  // than a libm call). The far east column and far south row belong to the
+  // last cell (s or t = 1).
   int64_t col = std::min(int64_t(c), k.cols - 2);
   int64_t row = std::min(int64_t(d), k.rows - 2);
   double s = c - double(col), t = d - double(row);
   // A point within eps of a grid line is on it: decimal coordinates (a
   // lat/lon typed by a person) rarely land exactly on a sample, and there the
-  // answer should be the stored sample itself, not one 1e-12 off it.
-  if (s < eps) {
-    s = 0;
-  } else if (s > 1 - eps) {
-    if (col < k.cols - 2) ++col, s = 0; else s = 1;
-  }
-  if (t < eps) {
-    t = 0;
-  } else if (t > 1 - eps) {
-    if (row < k.rows - 2) ++row, t = 0; else t = 1;
+  // answer should be the stored sample itself, not one 1e-12 off it. One
+  // well-predicted test on the hot path; the snap itself is rare.
+  if (std::min(s, t) < eps || std::max(s, t) > 1.0 - eps) [[unlikely]] {
+    if (s < eps) {
+      s = 0;
+    } else if (s > 1 - eps) {
+      if (col < k.cols - 2) ++col, s = 0; else s = 1;
+    }
+    if (t < eps) {
+      t = 0;
+    } else if (t > 1 - eps) {
+      if (row < k.rows - 2) ++row, t = 0; else t = 1;
+    }
   }
   return {QueryStatus::kOk, row, col, s, t};
 }
@@ -158,7 +161,7 @@ inline bool OnDiagonal(bool bc, double s, double t) {
 // sample makes holes of the triangles that touch it, and no more. With
 // kGradient the face's slope along s and t is filled in too.
 template <typename Sample, bool kNormalize, bool kGradient>
-inline bool TriangleHeight(const KernelView& k, const Sample* a_ptr, const Sample* c_ptr, bool bc, bool upper,
+[[gnu::always_inline]] inline bool TriangleHeight(const KernelView& k, const Sample* a_ptr, const Sample* c_ptr, bool bc, bool upper,
                            double s, double t, FaceSample* out) {
   if (bc) {
     if (upper) {  // ABC
@@ -199,7 +202,7 @@ inline bool TriangleHeight(const KernelView& k, const Sample* a_ptr, const Sampl
 // The A sample of cell (row, col) in its tile, or null for a tile that is a
 // hole (or could not be loaded: the status says which).
 template <typename Sample, bool kLazy>
-inline const Sample* CellSamples(const KernelView& k, int64_t row, int64_t col, TileAccess* acc, QueryStatus* why) {
+[[gnu::always_inline]] inline const Sample* CellSamples(const KernelView& k, int64_t row, int64_t col, TileAccess* acc, QueryStatus* why) {
   // The usual 2^n + 1 tiles make the tile index a shift, not a division.
   const int64_t tile_row = k.tile_shift_rows >= 0 ? row >> k.tile_shift_rows : row / k.tile_step_rows;
   const int64_t tile_col = k.tile_shift_cols >= 0 ? col >> k.tile_shift_cols : col / k.tile_step_cols;
@@ -225,8 +228,11 @@ inline const Sample* CellSamples(const KernelView& k, int64_t row, int64_t col, 
 // first complete triangle that contains the point answers. Rare: taken only
 // after a hole was met.
 template <typename Sample, bool kNormalize, bool kGradient, bool kLazy>
-QueryStatus EvaluateOnHoleBoundary(const KernelView& k, const CellPoint& p, FaceSample* out, TileAccess* acc,
+[[gnu::noinline, gnu::cold]] QueryStatus EvaluateOnHoleBoundary(const KernelView& k, const CellPoint& p, FaceSample* out, TileAccess* acc,
                                    QueryStatus why) {
+  const bool on_boundary =
+      p.s == 0 || p.t == 0 || p.s == 1 || p.t == 1 || OnDiagonal(UsesBC(k, p.row, p.col), p.s, p.t);
+  if (!on_boundary) return QueryStatus::kNoData;  // strictly inside a hole
   struct Candidate {
     int64_t row, col;
     double s, t;
@@ -263,18 +269,32 @@ template <typename Sample, bool kNormalize, bool kGradient, bool kLazy>
 inline QueryStatus Evaluate(const KernelView& k, double x, double z, FaceSample* out, TileAccess* acc) {
   const CellPoint p = LocateIn(k, x, z);
   if (p.status != QueryStatus::kOk) return p.status;
-  QueryStatus why = QueryStatus::kNoData;
-  const Sample* a_ptr = CellSamples<Sample, kLazy>(k, p.row, p.col, acc, &why);
-  const bool bc = UsesBC(k, p.row, p.col);
-  if (a_ptr != nullptr &&
-      TriangleHeight<Sample, kNormalize, kGradient>(k, a_ptr, a_ptr + k.tile_width, bc,
-                                                    InUpperTriangle(bc, p.s, p.t), p.s, p.t, out)) {
-    return QueryStatus::kOk;
+  // The usual 2^n + 1 tiles make the tile index a shift, not a division.
+  const int64_t tile_row = k.tile_shift_rows >= 0 ? p.row >> k.tile_shift_rows : p.row / k.tile_step_rows;
+  const int64_t tile_col = k.tile_shift_cols >= 0 ? p.col >> k.tile_shift_cols : p.col / k.tile_step_cols;
+  const void* tile;
+  if constexpr (kLazy) {
+    tile = acc->Get(tile_row * k.tile_cols + tile_col);
+    if (tile == nullptr) {
+      if (acc->status == QueryStatus::kUnavailable) return acc->status;  // 503, whatever the neighbours say
+      return EvaluateOnHoleBoundary<Sample, kNormalize, kGradient, kLazy>(k, p, out, acc, QueryStatus::kNoData);
+    }
+  } else {
+    (void)acc;
+    tile = k.tiles[tile_row * k.tile_cols + tile_col];
+    if (tile == nullptr) {
+      return EvaluateOnHoleBoundary<Sample, kNormalize, kGradient, kLazy>(k, p, out, acc, QueryStatus::kNoData);
+    }
   }
-  if (why == QueryStatus::kUnavailable) return why;  // 503, whatever the neighbours say
-  const bool on_boundary = p.s == 0 || p.t == 0 || p.s == 1 || p.t == 1 || OnDiagonal(bc, p.s, p.t);
-  if (!on_boundary) return QueryStatus::kNoData;
-  return EvaluateOnHoleBoundary<Sample, kNormalize, kGradient, kLazy>(k, p, out, acc, why);
+  const int64_t local_row = p.row - tile_row * k.tile_step_rows;
+  const int64_t local_col = p.col - tile_col * k.tile_step_cols;
+  const Sample* a_ptr = static_cast<const Sample*>(tile) + local_row * k.tile_width + local_col;
+  const bool bc = UsesBC(k, p.row, p.col);
+  if (!TriangleHeight<Sample, kNormalize, kGradient>(k, a_ptr, a_ptr + k.tile_width, bc,
+                                                     InUpperTriangle(bc, p.s, p.t), p.s, p.t, out)) {
+    return EvaluateOnHoleBoundary<Sample, kNormalize, kGradient, kLazy>(k, p, out, acc, QueryStatus::kNoData);
+  }
+  return QueryStatus::kOk;
 }
 
 // Calls fn.template operator()<Sample, kNormalize>() for the surface's sample
