@@ -27,12 +27,40 @@ namespace fs = std::filesystem;
 // Reverses the row order in place: a grid whose row 0 is south becomes the
 // core's north-first grid.
 template <typename Sample>
-void FlipRows(std::vector<Sample>& samples, int width, int height) {
+void FlipRows(Sample* samples, int width, int height) {
   for (int top = 0, bottom = height - 1; top < bottom; ++top, --bottom) {
-    std::swap_ranges(samples.begin() + ptrdiff_t(top) * width, samples.begin() + ptrdiff_t(top + 1) * width,
-                     samples.begin() + ptrdiff_t(bottom) * width);
+    std::swap_ranges(samples + ptrdiff_t(top) * width, samples + ptrdiff_t(top + 1) * width,
+                     samples + ptrdiff_t(bottom) * width);
   }
 }
+
+// A decoded tile's samples, in pages of their own (an anonymous mapping)
+// that go back to the system when the tile is freed. Through malloc, a lazy
+// cache churning tiles under concurrent requests kept 40-80 MiB of freed
+// tiles in glibc's per-thread arenas (tests/http/test_cache.py).
+template <typename Sample>
+class TileBuffer {
+ public:
+  static Result<TileBuffer> Make(size_t count, const std::string& path) {
+    const size_t bytes = std::max<size_t>(count * sizeof(Sample), 1);
+    void* p = ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (p == MAP_FAILED) return Unavailable(path + ": no memory for the tile: " + std::strerror(errno));
+    TileBuffer b;
+    b.count_ = count;
+    b.owner_ = std::shared_ptr<void>(p, [bytes](void* q) { ::munmap(q, bytes); });
+    return b;
+  }
+  Sample* data() const { return static_cast<Sample*>(owner_.get()); }
+  size_t size() const { return count_; }
+  Tile Into(SampleType type, int width, int height, const std::string& label) && {
+    const void* d = owner_.get();
+    return Tile(type, width, height, std::move(owner_), d, label);
+  }
+
+ private:
+  size_t count_ = 0;
+  std::shared_ptr<void> owner_;
+};
 
 // OIIO messages can span lines; ours are one line.
 std::string OneLine(const std::string& s) {
@@ -56,23 +84,27 @@ Status CheckExists(const std::string& path) {
 template <typename Sample>
 Result<Tile> ReadImageAs(OIIO::ImageInput& in, const std::string& path, SampleType type, OIIO::TypeDesc as,
                          int width, int height, bool flip_rows) {
-  std::vector<Sample> samples(size_t(width) * size_t(height));
+  Result<TileBuffer<Sample>> buffer = TileBuffer<Sample>::Make(size_t(width) * size_t(height), path);
+  if (!buffer.ok()) return buffer.status();
+  TileBuffer<Sample> samples = std::move(buffer).value();
   // Channel range [0, 1): OIIO writes only the height channel, straight into
-  // the tile's own vector.
+  // the tile's own buffer.
   const bool ok = in.read_image(/*subimage=*/0, /*miplevel=*/0, /*chbegin=*/0, /*chend=*/1, as, samples.data());
   // A decoder can return true yet have logged an error (e.g. a truncated
   // PNG); either way the tile is unusable, not silently zero-filled.
   if (!ok || in.has_error()) {
     return DataLoss(path + ": cannot read image: " + OneLine(in.geterror()));
   }
-  if (flip_rows) FlipRows(samples, width, height);
-  return Tile::FromVector(type, width, height, std::move(samples), path);
+  if (flip_rows) FlipRows(samples.data(), width, height);
+  return std::move(samples).Into(type, width, height, path);
 }
 
 template <typename Sample>
 Result<Tile> ReadRawAs(const std::string& path, std::ifstream& in, SampleType type, bool swap_bytes, int width,
                        int height, bool flip_rows) {
-  std::vector<Sample> samples(size_t(width) * size_t(height));
+  Result<TileBuffer<Sample>> buffer = TileBuffer<Sample>::Make(size_t(width) * size_t(height), path);
+  if (!buffer.ok()) return buffer.status();
+  TileBuffer<Sample> samples = std::move(buffer).value();
   const std::streamsize bytes = std::streamsize(samples.size() * sizeof(Sample));
   in.read(reinterpret_cast<char*>(samples.data()), bytes);
   if (in.gcount() != bytes) {
@@ -80,14 +112,15 @@ Result<Tile> ReadRawAs(const std::string& path, std::ifstream& in, SampleType ty
   }
   if constexpr (sizeof(Sample) == 2) {
     if (swap_bytes) {
-      for (Sample& s : samples) {
-        const uint16_t u = std::bit_cast<uint16_t>(s);
-        s = std::bit_cast<Sample>(uint16_t((u >> 8) | (u << 8)));
+      Sample* p = samples.data();
+      for (size_t k = 0; k < samples.size(); ++k) {
+        const uint16_t u = std::bit_cast<uint16_t>(p[k]);
+        p[k] = std::bit_cast<Sample>(uint16_t((u >> 8) | (u << 8)));
       }
     }
   }
-  if (flip_rows) FlipRows(samples, width, height);
-  return Tile::FromVector(type, width, height, std::move(samples), path);
+  if (flip_rows) FlipRows(samples.data(), width, height);
+  return std::move(samples).Into(type, width, height, path);
 }
 
 const char* RawTypeName(RawFormat::Type t) {

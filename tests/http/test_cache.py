@@ -12,8 +12,10 @@ import json
 import random
 import re
 import shutil
+import threading
 
 import pytest
+import requests
 
 import terrain_testlib as tl
 from conftest import Api
@@ -242,51 +244,83 @@ def test_every_route_answers_503_for_a_broken_tile(world, tmp_path):
 @pytest.mark.parametrize("raw_type", ["u16le", "u16be"])  # memory-mapped; decoded into memory
 def test_resident_memory_stays_within_the_budget(tmp_path, raw_type):
     """The process's resident set, not only the cache's own accounting: a
-    76 MB world read through an 8 MiB budget, every page of every tile
-    touched five times over, grows the lazy server by about the budget; the
-    eager server on the same world grows by the world (so the measure sees
-    tile memory at all)."""
+    76 MB world (144 tiles) read through an 8 MiB budget by 4 client threads
+    at once (random points: nearly every point a miss, ~25 000 loads and
+    evictions; and sweeps that touch every page of every tile)
+    answers bit for bit as the eager server does, and the lazy server grows by
+    about the budget while the eager one holds the world (so the measure sees
+    tile memory at all). Stated overhead: 2 tiles in flight + 12 MiB."""
+    import numpy as np
+
     tiles, size, budget_mb = 12, 513, 8
+    step = size - 1
+    n = tiles * step + 1
+    i, j = np.meshgrid(np.arange(n, dtype=np.int64), np.arange(n, dtype=np.int64), indexing="ij")
+    world = ((i * 7 + j * 13 + (i * j) % 97) % 60000).astype(np.uint16)  # shared edges agree by construction
     folder = tmp_path / raw_type
     (folder / "tiles").mkdir(parents=True)
-    sample = (1000).to_bytes(2, "little" if raw_type == "u16le" else "big")
-    tile = sample * (size * size)  # one constant: every seam agrees
+    dtype = "<u2" if raw_type == "u16le" else ">u2"
     for r in range(tiles):
         for c in range(tiles):
-            (folder / "tiles" / f"r{r}_c{c}.raw").write_bytes(tile)
-    world_bytes = tiles * tiles * len(tile)
+            block = world[r * step:r * step + size, c * step:c * step + size]
+            (folder / "tiles" / f"r{r}_c{c}.raw").write_bytes(block.astype(dtype).tobytes())
+    tile_bytes = size * size * 2
+    world_bytes = tiles * tiles * tile_bytes
     (folder / "terrain.json").write_text(json.dumps({
         "name": "huge", "cell_spacing": 1.0, "origin": {"x": 0, "z": 0}, "rows_run": "north",
         "height": {"normalize": False},
         "tiles": {"size": size, "rows": tiles, "cols": tiles, "pattern": "tiles/r{row}_c{col}.raw"},
         "raw": {"type": raw_type}}))
-    # Two points in every 4 KiB page of every tile (rows run north: z = row).
-    step = size - 1
-    points = [(tc * step + 0.5 + (k % 7), tr * step + i + 0.25)
-              for tr in range(tiles) for tc in range(tiles) for k, i in enumerate(range(0, step, 2))]
-    body = tl.pack_points(points)
     hdr = {"Content-Type": "application/octet-stream"}
+    # Rows run north: z = row. Sweeps: two points in every 4 KiB page of every tile.
+    sweep = tl.pack_points([(tc * step + 0.5 + (k % 7), tr * step + i_ + 0.25)
+                            for tr in range(tiles) for tc in range(tiles) for k, i_ in enumerate(range(0, step, 2))])
+    rng = np.random.default_rng(17)
+    randoms = [rng.uniform(0, n - 1, size=(1_500, 2)).astype("<f8").tobytes() for _ in range(8)]
 
-    def resident_after(*args):
-        """(RSS after one point, RSS after five rounds over every page), bytes."""
-        server, api = start(folder, "--threads", "2", *args)
+    def run(*args):
+        """(RSS after one point, RSS after the load, the answers to `randoms`) of one server."""
+        server, api = start(folder, "--threads", "4", *args)
         try:
             assert api.post("/v1/terrains/huge/heights", data=tl.pack_points([(1.0, 1.0)]), headers=hdr).ok
-            base = resident_kib(server.proc.pid)
-            for _ in range(5):
-                r = api.post("/v1/terrains/huge/heights", data=body, headers=hdr)
-                assert r.status_code == 200, r.text[:200]
-                assert set(tl.unpack_heights(r.content)) == {1000.0}
-            return base * 1024, resident_kib(server.proc.pid) * 1024
+            base = resident_kib(server.proc.pid) * 1024
+            answers, errors = [None] * len(randoms), []
+
+            def client(k):
+                try:
+                    with requests.Session() as s:
+                        for rep in range(2):
+                            r = s.post(f"{server.url}/v1/terrains/huge/heights", data=randoms[k], headers=hdr,
+                                       timeout=60)
+                            assert r.status_code == 200, r.text[:200]
+                            answers[k] = r.content
+                            if k % 2 == rep % 2:
+                                assert s.post(f"{server.url}/v1/terrains/huge/heights", data=sweep, headers=hdr,
+                                              timeout=60).status_code == 200
+                except Exception as e:  # noqa: BLE001
+                    errors.append(e)
+
+            threads = [threading.Thread(target=client, args=(k,)) for k in range(len(randoms))]
+            for t in threads[:4]:
+                t.start()
+            for t in threads[:4]:
+                t.join()
+            for t in threads[4:]:
+                t.start()
+            for t in threads[4:]:
+                t.join()
+            assert not errors, errors[:3]
+            return base, resident_kib(server.proc.pid) * 1024, answers
         finally:
             server.stop()
 
-    lazy_base, lazy = resident_after("--cache-mb", str(budget_mb))
-    _, eager = resident_after("--cache-mb", "0")
+    lazy_base, lazy, lazy_answers = run("--cache-mb", str(budget_mb))
+    _, eager, eager_answers = run("--cache-mb", "0")
     print(f"{raw_type}: world {world_bytes >> 20} MiB; lazy {lazy_base >> 20} -> {lazy >> 20} MiB, "
           f"eager {eager >> 20} MiB")
+    assert lazy_answers == eager_answers  # bit for bit, 12 000 random points
     assert eager - lazy_base > world_bytes * 0.6, "the eager server holds no more: the measure misses tiles"
-    assert lazy - lazy_base < (budget_mb << 20) + 2 * len(tile) + (12 << 20), \
+    assert lazy - lazy_base < (budget_mb << 20) + 2 * tile_bytes + (12 << 20), \
         f"the lazy server grew {(lazy - lazy_base) >> 20} MiB with a {budget_mb} MiB budget"
 
 
