@@ -33,6 +33,15 @@ def server_binary() -> str:
     return path
 
 
+def resident_kib(pid: int) -> int:
+    """A process's resident set (VmRSS) in KiB."""
+    with open(f"/proc/{pid}/status") as f:
+        for line in f:
+            if line.startswith("VmRSS:"):
+                return int(line.split()[1])
+    raise AssertionError("no VmRSS")
+
+
 def server_is_sanitized() -> bool:
     """True for a terrain-server built with ASan or TSan: its resident memory
     then includes shadow memory and ASan's quarantine of freed blocks, so RSS

@@ -283,7 +283,7 @@ def test_resident_memory_stays_within_the_budget(tmp_path, raw_type):
         server, api = start(folder, "--threads", "4", *args)
         try:
             assert api.post("/v1/terrains/huge/heights", data=tl.pack_points([(1.0, 1.0)]), headers=hdr).ok
-            base = resident_kib(server.proc.pid) * 1024
+            base = tl.resident_kib(server.proc.pid) * 1024
             answers, errors = [None] * len(randoms), []
 
             def client(k):
@@ -310,7 +310,7 @@ def test_resident_memory_stays_within_the_budget(tmp_path, raw_type):
             for t in threads[4:]:
                 t.join()
             assert not errors, errors[:3]
-            return base, resident_kib(server.proc.pid) * 1024, answers
+            return base, tl.resident_kib(server.proc.pid) * 1024, answers
         finally:
             server.stop()
 
@@ -323,10 +323,3 @@ def test_resident_memory_stays_within_the_budget(tmp_path, raw_type):
     assert lazy - lazy_base < (budget_mb << 20) + 2 * tile_bytes + (12 << 20), \
         f"the lazy server grew {(lazy - lazy_base) >> 20} MiB with a {budget_mb} MiB budget"
 
-
-def resident_kib(pid):
-    with open(f"/proc/{pid}/status") as f:
-        for line in f:
-            if line.startswith("VmRSS:"):
-                return int(line.split()[1])
-    raise AssertionError("no VmRSS")

@@ -211,25 +211,19 @@ def test_bad_input(hostile_server, case):
     check(case, *send(hostile_server, case))
 
 
-def resident_kib(pid):
-    with open(f"/proc/{pid}/status") as f:
-        for line in f:
-            if line.startswith("VmRSS:"):
-                return int(line.split()[1])
-    raise AssertionError("no VmRSS")
 
-
+@pytest.mark.skipif(tl.server_is_sanitized(), reason="RSS includes sanitizer shadow memory and ASan's quarantine")
 def test_memory_stays_flat_under_the_matrix(hostile_server):
     pid = hostile_server.proc.pid
     for _ in range(3):  # warm-up: allocator arenas, thread stacks, first-use pages
         for case in MATRIX:
             send(hostile_server, case)
-    before = resident_kib(pid)
+    before = tl.resident_kib(pid)
     rounds = 10
     for _ in range(rounds):
         for case in MATRIX:
             check(case, *send(hostile_server, case))
-    after = resident_kib(pid)
+    after = tl.resident_kib(pid)
     print(f"RSS after warm-up {before} KiB, after {rounds} more rounds of {len(MATRIX)} cases {after} KiB")
     assert after - before < 4096, f"resident memory grew {after - before} KiB over {rounds} rounds"
     assert hostile_server.proc.poll() is None
