@@ -241,8 +241,10 @@ def test_every_route_answers_503_for_a_broken_tile(world, tmp_path):
 
 
 @pytest.mark.skipif(tl.server_is_sanitized(), reason="RSS includes sanitizer shadow memory and quarantine")
-@pytest.mark.parametrize("raw_type", ["u16le", "u16be"])  # memory-mapped; decoded into memory
-def test_resident_memory_stays_within_the_budget(tmp_path, raw_type):
+# u16le rows running south is the in-memory layout: memory-mapped. u16be, or
+# rows running north, is decoded into memory.
+@pytest.mark.parametrize("raw_type,rows_run", [("u16le", "south"), ("u16be", "south"), ("u16le", "north")])
+def test_resident_memory_stays_within_the_budget(tmp_path, raw_type, rows_run):
     """The process's resident set, not only the cache's own accounting: a
     76 MB world (144 tiles) read through an 8 MiB budget by 4 client threads
     at once (random points: nearly every point a miss, ~25 000 loads and
@@ -257,7 +259,7 @@ def test_resident_memory_stays_within_the_budget(tmp_path, raw_type):
     n = tiles * step + 1
     i, j = np.meshgrid(np.arange(n, dtype=np.int64), np.arange(n, dtype=np.int64), indexing="ij")
     world = ((i * 7 + j * 13 + (i * j) % 97) % 60000).astype(np.uint16)  # shared edges agree by construction
-    folder = tmp_path / raw_type
+    folder = tmp_path / f"{raw_type}-{rows_run}"
     (folder / "tiles").mkdir(parents=True)
     dtype = "<u2" if raw_type == "u16le" else ">u2"
     for r in range(tiles):
@@ -267,16 +269,17 @@ def test_resident_memory_stays_within_the_budget(tmp_path, raw_type):
     tile_bytes = size * size * 2
     world_bytes = tiles * tiles * tile_bytes
     (folder / "terrain.json").write_text(json.dumps({
-        "name": "huge", "cell_spacing": 1.0, "origin": {"x": 0, "z": 0}, "rows_run": "north",
+        "name": "huge", "cell_spacing": 1.0, "origin": {"x": 0, "z": 0}, "rows_run": rows_run,
         "height": {"normalize": False},
         "tiles": {"size": size, "rows": tiles, "cols": tiles, "pattern": "tiles/r{row}_c{col}.raw"},
         "raw": {"type": raw_type}}))
     hdr = {"Content-Type": "application/octet-stream"}
-    # Rows run north: z = row. Sweeps: two points in every 4 KiB page of every tile.
-    sweep = tl.pack_points([(tc * step + 0.5 + (k % 7), tr * step + i_ + 0.25)
+    # z = row (rows running north) or -row (south). Sweeps: two points in every 4 KiB page of every tile.
+    zs = 1.0 if rows_run == "north" else -1.0
+    sweep = tl.pack_points([(tc * step + 0.5 + (k % 7), zs * (tr * step + i_ + 0.25))
                             for tr in range(tiles) for tc in range(tiles) for k, i_ in enumerate(range(0, step, 2))])
     rng = np.random.default_rng(17)
-    randoms = [rng.uniform(0, n - 1, size=(1_500, 2)).astype("<f8").tobytes() for _ in range(8)]
+    randoms = [(rng.uniform(0, n - 1, size=(1_500, 2)) * [1.0, zs]).astype("<f8").tobytes() for _ in range(8)]
 
     def run(*args):
         """(RSS after one point, RSS after the load, the answers to `randoms`) of one server."""
@@ -316,7 +319,7 @@ def test_resident_memory_stays_within_the_budget(tmp_path, raw_type):
 
     lazy_base, lazy, lazy_answers = run("--cache-mb", str(budget_mb))
     _, eager, eager_answers = run("--cache-mb", "0")
-    print(f"{raw_type}: world {world_bytes >> 20} MiB; lazy {lazy_base >> 20} -> {lazy >> 20} MiB, "
+    print(f"{raw_type} rows {rows_run}: world {world_bytes >> 20} MiB; lazy {lazy_base >> 20} -> {lazy >> 20} MiB, "
           f"eager {eager >> 20} MiB")
     assert lazy_answers == eager_answers  # bit for bit, 12 000 random points
     assert eager - lazy_base > world_bytes * 0.6, "the eager server holds no more: the measure misses tiles"
