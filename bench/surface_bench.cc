@@ -20,6 +20,7 @@
 #include <random>
 #include <vector>
 
+#include "core/heights_avx2.h"
 #include "core/surface.h"
 #include "core/tile.h"
 
@@ -107,6 +108,14 @@ void BM_Heights(benchmark::State& state, const Surface& (*world)(), Pattern patt
   state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(pts.size()));
 }
 
+// The same batch through the scalar kernel (the vector kernel switched off):
+// the side-by-side ratio of the two on this machine.
+void BM_HeightsScalar(benchmark::State& state, const Surface& (*world)(), Pattern pattern) {
+  terrain::detail::SetVectorBatchKernel(false);
+  BM_Heights(state, world, pattern);
+  terrain::detail::SetVectorBatchKernel(true);
+}
+
 void BM_Height(benchmark::State& state, const Surface& (*world)(), Pattern pattern) {
   const Surface& s = world();
   const std::vector<Point2> pts = MakePoints(s, pattern, 1000 + uint64_t(state.thread_index()));
@@ -123,6 +132,10 @@ BENCHMARK_CAPTURE(BM_Heights, small_random, &SmallWorld, Pattern::kRandom)->Thre
 BENCHMARK_CAPTURE(BM_Heights, small_walk, &SmallWorld, Pattern::kWalk)->ThreadRange(1, 2)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Heights, large_random, &LargeWorld, Pattern::kRandom)->ThreadRange(1, 2)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Heights, large_walk, &LargeWorld, Pattern::kWalk)->ThreadRange(1, 2)->UseRealTime();
+BENCHMARK_CAPTURE(BM_HeightsScalar, small_random, &SmallWorld, Pattern::kRandom)->UseRealTime();
+BENCHMARK_CAPTURE(BM_HeightsScalar, small_walk, &SmallWorld, Pattern::kWalk)->UseRealTime();
+BENCHMARK_CAPTURE(BM_HeightsScalar, large_random, &LargeWorld, Pattern::kRandom)->UseRealTime();
+BENCHMARK_CAPTURE(BM_HeightsScalar, large_walk, &LargeWorld, Pattern::kWalk)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Height, small_random, &SmallWorld, Pattern::kRandom)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Height, small_walk, &SmallWorld, Pattern::kWalk)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Height, large_random, &LargeWorld, Pattern::kRandom)->UseRealTime();

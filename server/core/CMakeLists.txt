@@ -1,6 +1,7 @@
 # The geometry: grid, cell/triangle rule, tiled world. No HTTP, JSON or image library.
 add_library(terrain_core STATIC
   surface.cc
+  heights_avx2.cc
   tile_cache.cc
   tile.cc
   cell_faces.cc

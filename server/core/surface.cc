@@ -1,5 +1,7 @@
 #include "core/surface.h"
 
+#include "core/heights_avx2.h"
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -507,6 +509,15 @@ KernelView MakeView(const SurfaceSpec& spec, SampleType sample_type, int64_t row
                     spec.rows_run_north};
 }
 
+detail::GridBatchView BatchViewOf(const KernelView& k, SampleType type, bool normalize) {
+  return detail::GridBatchView{k.origin_x, k.origin_z, k.spacing_x, k.spacing_z, k.max_c, k.max_d,
+                               k.cols - 2, k.rows - 2, k.tile_step_rows, k.tile_step_cols,
+                               k.tile_shift_rows, k.tile_shift_cols,
+                               k.tile_step_rows == 0 ? 0 : (k.rows - 1) / k.tile_step_rows, k.tile_cols, k.tile_width,
+                               k.tiles, k.scale, k.offset, k.nodata, type, normalize, k.triangulation,
+                               k.rows_run_north};
+}
+
 double RawAtPtr(const void* data, SampleType type, size_t i) {
   switch (type) {
     case SampleType::kU8: return static_cast<const uint8_t*>(data)[i];
@@ -578,12 +589,26 @@ void Surface::HeightsKernel(std::span<const Point2> points, std::span<double> ou
                    : kNaN;
     }
   } else {
-    for (size_t i = 0; i < n; ++i) {
+    auto scalar = [&](size_t i) {
       FaceSample face{};
       dst[i] = Evaluate<Sample, kNormalize, false, false>(k, in[i].x, in[i].z, &face, nullptr) == QueryStatus::kOk
                    ? face.height
                    : kNaN;
+    };
+    const detail::GridBatchView v = BatchViewOf(k, sample_type_, kNormalize);
+    if (detail::VectorBatchKernelActive() && detail::VectorKernelSupports(v)) {
+      // Four points a lane group; the points it leaves (edges, holes, bad
+      // input) come back by index for the scalar kernel.
+      constexpr size_t kChunk = 512;
+      uint32_t deferred[kChunk];
+      for (size_t base = 0; base < n; base += kChunk) {
+        const size_t m = std::min(kChunk, n - base);
+        const size_t left = detail::HeightsVector(v, in + base, m, dst + base, deferred);
+        for (size_t j = 0; j < left; ++j) scalar(base + deferred[j]);
+      }
+      return;
     }
+    for (size_t i = 0; i < n; ++i) scalar(i);
   }
 }
 

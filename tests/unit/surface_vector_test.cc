@@ -1,0 +1,219 @@
+// The AVX2 batch kernel (core/heights_avx2.h) against the scalar kernel: the
+// same double, bit for bit, over random worlds of every sample type the vector
+// kernel takes, every triangulation, tile steps that are and are not powers
+// of two, holes and no-data; and, called directly, it answers interior points
+// itself (so the comparison is not between the scalar kernel and itself) and
+// hands edge, hole and invalid points back.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "core/heights_avx2.h"
+#include "core/surface.h"
+#include "unit/random_terrain.h"
+
+namespace terrain::testing {
+namespace {
+
+bool SameAnswer(double a, double b) {
+  return std::bit_cast<uint64_t>(a) == std::bit_cast<uint64_t>(b) || (std::isnan(a) && std::isnan(b));
+}
+
+struct WorldCase {
+  SampleType type;
+  bool normalize;
+  Triangulation triangulation;
+  bool rows_run_north;
+  TileLayout layout;
+  bool nodata;  // sprinkle no-data samples (NaN for f32)
+  bool hole;    // one missing tile
+};
+
+std::string Describe(const WorldCase& w) {
+  return std::string(SampleTypeName(w.type)) + (w.normalize ? " normalized" : "") + " " +
+         TriangulationName(w.triangulation) + (w.rows_run_north ? " north" : " south") + " tiles " +
+         std::to_string(w.layout.tile_rows) + "x" + std::to_string(w.layout.tile_cols) + " of " +
+         std::to_string(w.layout.tile_width) + "x" + std::to_string(w.layout.tile_height) +
+         (w.nodata ? " nodata" : "") + (w.hole ? " hole" : "");
+}
+
+struct World {
+  SurfaceSpec spec;
+  std::vector<std::optional<Tile>> tiles;  // the Surface's own copies are used for queries
+  Surface surface;
+  std::vector<Point2> points;
+};
+
+World MakeWorld(const WorldCase& wc, uint64_t seed) {
+  SurfaceSpec spec;
+  spec.layout = wc.layout;
+  spec.triangulation = wc.triangulation;
+  spec.rows_run_north = wc.rows_run_north;
+  spec.encoding.normalize = wc.normalize;
+  spec.encoding.scale = 0.37;
+  spec.encoding.offset = 12.5;
+  const int64_t rows = WorldRows(spec.layout), cols = WorldCols(spec.layout);
+  spec.frame = CentredFrame(rows, cols, 30.0, 27.5);
+  std::mt19937_64 rng(seed);
+  RawGrid grid = RandomGrid(wc.type, rows, cols, rng);
+  if (wc.nodata) {
+    for (size_t i = 0; i < grid.raw.size(); i += 53) grid.raw[i] = wc.type == SampleType::kF32 ? std::nan("") : 7;
+    if (wc.type != SampleType::kF32) spec.encoding.nodata = 7;
+  }
+  std::vector<bool> missing(size_t(wc.layout.tile_rows * wc.layout.tile_cols), false);
+  if (wc.hole) missing[missing.size() / 2] = true;
+  Result<Surface> s = Surface::Create(spec, CutIntoTiles(grid, wc.type, spec.layout, missing));
+  EXPECT_TRUE(s.ok()) << s.status().message();
+  World w{spec, CutIntoTiles(grid, wc.type, spec.layout, missing), std::move(s).value(), {}};
+  for (const QueryPoint& p : MakeQueryPoints(spec, rows, cols, rng, 150)) w.points.push_back({p.x, p.z});
+  // Mostly interior points, as a real batch is, and a batch length that is
+  // not a multiple of the vector width.
+  const Bounds b = w.surface.bounds();
+  std::uniform_real_distribution<double> ux(b.min_x, b.max_x), uz(b.min_z, b.max_z);
+  for (int i = 0; i < 3001; ++i) w.points.push_back({ux(rng), uz(rng)});
+  // Just off grid lines, inside and outside the snap tolerance (1e-9 cells),
+  // on both sides: the scalar kernel snaps the first kind.
+  std::uniform_int_distribution<int64_t> any_col(1, cols - 2), any_row(1, rows - 2);
+  std::uniform_real_distribution<double> unit(0.1, 0.9);
+  for (const double off : {1e-11, -1e-11, 5e-10, -5e-10, 2e-9, -2e-9}) {
+    for (int i = 0; i < 40; ++i) {
+      const double c = double(any_col(rng)) + off, d = double(any_row(rng)) + unit(rng);
+      const double c2 = double(any_col(rng)) + unit(rng), d2 = double(any_row(rng)) + off;
+      w.points.push_back({spec.frame.origin_x + c * spec.frame.spacing_x, spec.frame.origin_z - d * spec.frame.spacing_z});
+      w.points.push_back({spec.frame.origin_x + c2 * spec.frame.spacing_x, spec.frame.origin_z - d2 * spec.frame.spacing_z});
+    }
+  }
+  w.points.push_back({std::nan(""), 0});
+  w.points.push_back({0, -INFINITY});
+  w.points.push_back({1e300, 1e300});
+  w.points.push_back({-0.0, -0.0});
+  return w;
+}
+
+std::vector<WorldCase> AllCases() {
+  std::vector<WorldCase> cases;
+  const struct {
+    SampleType type;
+    bool normalize;
+  } types[] = {{SampleType::kU16, false}, {SampleType::kU16, true}, {SampleType::kI16, false}, {SampleType::kF32, false}};
+  const TileLayout layouts[] = {Layout(4, 3, 17, 9), Layout(3, 2, 13, 11), Layout(1, 1, 41, 30)};
+  for (const auto& t : types) {
+    for (Triangulation tri : {Triangulation::kBC, Triangulation::kAD, Triangulation::kAlternating}) {
+      for (const TileLayout& L : layouts) {
+        for (int variant = 0; variant < 2; ++variant) {
+          const bool several_tiles = L.tile_rows * L.tile_cols > 1;
+          cases.push_back({t.type, t.normalize, tri, variant == 1, L, variant == 1, variant == 1 && several_tiles});
+        }
+      }
+    }
+  }
+  return cases;
+}
+
+TEST(SurfaceVector, BatchWithTheVectorKernelEqualsTheScalarKernelBitForBit) {
+  if (!detail::VectorBatchKernelActive()) GTEST_SKIP() << "this CPU has no AVX2: the scalar kernel answers all";
+  uint64_t seed = 1;
+  for (const WorldCase& wc : AllCases()) {
+    SCOPED_TRACE(Describe(wc));
+    const World w = MakeWorld(wc, seed++);
+    std::vector<double> vector_out(w.points.size(), 1.0), scalar_out(w.points.size(), 2.0);
+    w.surface.Heights(w.points, vector_out);
+    detail::SetVectorBatchKernel(false);
+    w.surface.Heights(w.points, scalar_out);
+    detail::SetVectorBatchKernel(true);
+    int answered = 0;
+    for (size_t i = 0; i < w.points.size(); ++i) {
+      const HeightQuery single = w.surface.Height(w.points[i].x, w.points[i].z);
+      ASSERT_TRUE(SameAnswer(vector_out[i], scalar_out[i]))
+          << "point " << i << " (" << w.points[i].x << ", " << w.points[i].z << "): vector " << vector_out[i]
+          << ", scalar " << scalar_out[i];
+      ASSERT_TRUE(SameAnswer(vector_out[i], single.height)) << "point " << i;
+      answered += single.status == QueryStatus::kOk;
+    }
+    EXPECT_GT(answered, 2500);
+  }
+}
+
+// The view Surface builds, built here from the spec by hand.
+detail::GridBatchView ViewOf(const World& w, std::vector<const void*>& tile_data) {
+  const SurfaceSpec& s = w.spec;
+  const TileLayout& L = s.layout;
+  tile_data.clear();
+  for (const auto& t : w.tiles) tile_data.push_back(t ? t->data() : nullptr);
+  const int64_t rows = WorldRows(L), cols = WorldCols(L);
+  auto shift_of = [](int64_t step) { return std::has_single_bit(uint64_t(step)) ? std::countr_zero(uint64_t(step)) : -1; };
+  return detail::GridBatchView{s.frame.origin_x, s.frame.origin_z, s.frame.spacing_x, s.frame.spacing_z,
+                               double(cols - 1), double(rows - 1), cols - 2, rows - 2,
+                               L.tile_height - 1, L.tile_width - 1, shift_of(L.tile_height - 1),
+                               shift_of(L.tile_width - 1), L.tile_rows, L.tile_cols, L.tile_width,
+                               tile_data.data(), s.encoding.scale, s.encoding.offset,
+                               s.encoding.nodata ? *s.encoding.nodata : std::nan(""), w.tiles.front()->type(),
+                               s.encoding.normalize, s.triangulation, s.rows_run_north};
+}
+
+TEST(SurfaceVector, TheVectorKernelAnswersInteriorPointsAndDefersTheRest) {
+  if (!detail::VectorBatchKernelActive()) GTEST_SKIP() << "this CPU has no AVX2";
+  for (const WorldCase& wc : AllCases()) {
+    if (wc.hole) continue;  // the view's tiles come from w.tiles; every tile present here
+    SCOPED_TRACE(Describe(wc));
+    const World w = MakeWorld(wc, 99);
+    std::vector<const void*> tile_data;
+    const detail::GridBatchView v = ViewOf(w, tile_data);
+    ASSERT_TRUE(detail::VectorKernelSupports(v));
+    std::vector<double> out(w.points.size());
+    std::vector<uint32_t> deferred(w.points.size());
+    const size_t n_deferred = detail::HeightsVector(v, w.points.data(), w.points.size(), out.data(), deferred.data());
+    std::vector<bool> is_deferred(w.points.size(), false);
+    for (size_t j = 0; j < n_deferred; ++j) is_deferred[deferred[j]] = true;
+    size_t answered = 0, interior_deferred = 0;
+    for (size_t i = 0; i < w.points.size(); ++i) {
+      const HeightQuery single = w.surface.Height(w.points[i].x, w.points[i].z);
+      if (!is_deferred[i]) {
+        ++answered;
+        ASSERT_EQ(single.status, QueryStatus::kOk) << "point " << i << " answered by the vector kernel";
+        ASSERT_TRUE(SameAnswer(out[i], single.height)) << "point " << i << ": " << out[i] << " vs " << single.height;
+      } else if (single.status == QueryStatus::kOk) {
+        const CellPoint p = w.surface.Locate(w.points[i].x, w.points[i].z);
+        const double eps = 1e-6;  // far from every grid line, with data: the vector kernel's own case
+        if (p.s > eps && p.s < 1 - eps && p.t > eps && p.t < 1 - eps && !wc.nodata) ++interior_deferred;
+      }
+    }
+    EXPECT_EQ(interior_deferred, 0u);
+    EXPECT_GT(answered, 2800u);
+    // NaN, infinity and far out of bounds (the last points but one) are never the vector kernel's.
+    const size_t last = w.points.size() - 1;
+    EXPECT_TRUE(is_deferred[last - 3] && is_deferred[last - 2] && is_deferred[last - 1]);
+  }
+}
+
+TEST(SurfaceVector, HandComputedCellOfOneTile) {
+  if (!detail::VectorBatchKernelActive()) GTEST_SKIP() << "this CPU has no AVX2";
+  // One 2 x 2 tile: A = 10, B = 20 (north row), C = 30, D = 70; spacing 1,
+  // A at (0, 0), so s = x, t = -z. bc: ABC where s + t <= 1.
+  const std::vector<uint16_t> samples = {10, 20, 30, 70};
+  const void* tiles[1] = {samples.data()};
+  const detail::GridBatchView v{0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 0, 0, 1, 1, 0, 0, 1, 1, 2,
+                                tiles, 1.0, 0.0, std::nan(""), SampleType::kU16, false, Triangulation::kBC, false};
+  const std::vector<Point2> points = {{0.25, -0.25}, {0.75, -0.5}, {0.5, -0.125}, {0.125, -0.75}, {1.0, 0.0}};
+  std::vector<double> out(points.size());
+  std::vector<uint32_t> deferred(points.size());
+  const size_t n = detail::HeightsVector(v, points.data(), points.size(), out.data(), deferred.data());
+  // (0.25, 0.25) in ABC: 10 + 0.25 * 10 + 0.25 * 20 = 17.5.
+  EXPECT_EQ(out[0], 17.5);
+  // (0.75, 0.5) in DCB: 70 + 0.25 * (30 - 70) + 0.5 * (20 - 70) = 35.
+  EXPECT_EQ(out[1], 35.0);
+  // (0.5, 0.125) in ABC: 10 + 5 + 2.5 = 17.5.
+  EXPECT_EQ(out[2], 17.5);
+  // (0.125, 0.75) in ABC: 10 + 1.25 + 15 = 26.25.
+  EXPECT_EQ(out[3], 26.25);
+  // The fifth point is a corner (and past the last group of four): deferred.
+  ASSERT_EQ(n, 1u);
+  EXPECT_EQ(deferred[0], 4u);
+}
+
+}  // namespace
+}  // namespace terrain::testing
