@@ -1,6 +1,8 @@
 #include "api/json_number.h"
 
+#include <bit>
 #include <charconv>
+#include <cstring>
 #include <cstdint>
 #include <cmath>
 #include <limits>
@@ -31,74 +33,100 @@ double ParseWithFromChars(std::string_view s, bool tiny) {
 constexpr double kExactPowersOfTen[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
                                         1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
 
+constexpr uint64_t kPowersOfTen[] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000};
+
+// The value of eight decimal digits held one a byte (0-9, the first digit in
+// the lowest byte, as a little-endian load of the text minus '0' gives them):
+// the SWAR reduction of Lemire's fast_float (parse_eight_digits_unrolled).
+uint32_t EightDigits(uint64_t v) {
+  v = v * 10 + (v >> 8);  // pairs of digits in bytes 0, 2, 4, 6
+  v = (((v & 0x000000FF000000FFull) * (100 + (1000000ull << 32))) +
+       (((v >> 16) & 0x000000FF000000FFull) * (1 + (10000ull << 32)))) >> 32;
+  return uint32_t(v);
+}
+
+// The length of the run of ASCII digits at p (before end), folded into
+// *mantissa (modulo 2^64: callers use it only for runs of 19 digits in all).
+// Eight bytes a step, without a branch per character: a digit run of a
+// coordinate ends at an unpredictable place.
+size_t DigitRun(const char* p, const char* end, uint64_t* mantissa) {
+  size_t run = 0;
+  while (true) {
+    uint64_t word = 0;  // bytes past the end stay 0, which is not a digit
+    const size_t available = size_t(end - p);
+    std::memcpy(&word, p, available < 8 ? available : 8);
+    if constexpr (std::endian::native == std::endian::big) word = __builtin_bswap64(word);
+    const uint64_t value = word ^ 0x3030303030303030ull;  // a digit byte becomes 0-9
+    // High bit of each byte that is not 0-9 (no carry crosses a byte).
+    const uint64_t not_digit =
+        (((value & 0x7F7F7F7F7F7F7F7Full) + 0x7676767676767676ull) | value) & 0x8080808080808080ull;
+    const size_t k = not_digit ? size_t(std::countr_zero(not_digit)) / 8 : 8;
+    if (k > 0) *mantissa = *mantissa * kPowersOfTen[k] + EightDigits(value << (64 - 8 * k));
+    run += k;
+    p += k;
+    if (k < 8) return run;
+  }
+}
+
 }  // namespace
 
 size_t ParseJsonNumberPrefix(std::string_view s, double* out) {
   // One pass checks the grammar and gathers the decimal mantissa and
-  // exponent. When the mantissa fits 2^53 and the power of ten is exact
-  // (|exponent| <= 22), one multiplication or division is correctly rounded
-  // (Clinger's fast path); anything else goes to from_chars.
-  size_t i = 0;
-  const size_t n = s.size();
-  const bool negative = i < n && s[i] == '-';
-  if (negative) ++i;
-  if (i >= n) return 0;
+  // exponent, eight digits at a time. When the digits fit 19 (so the
+  // mantissa fits 64 bits), the mantissa fits 2^53 and the power of ten is
+  // exact (|exponent| <= 22), one multiplication or division is correctly
+  // rounded (Clinger's fast path); anything else goes to from_chars.
+  const char* const begin = s.data();
+  const char* const end = begin + s.size();
+  const char* p = begin;
+  const bool negative = p < end && *p == '-';
+  if (negative) ++p;
+  if (p >= end) return 0;
   uint64_t mantissa = 0;
-  int digits = 0;  // significant digits gathered
-  int exponent = 0;
-  bool exact = true;
-  auto take_digit = [&](char c) {
-    if (mantissa == 0 && c == '0') return;  // leading zeros are not significant
-    if (digits < 19) {
-      mantissa = mantissa * 10 + uint64_t(c - '0');
-      ++digits;
-    } else {
-      exact = false;
-    }
-  };
-  if (s[i] == '0') {
-    ++i;
-  } else if (s[i] >= '1' && s[i] <= '9') {
-    while (i < n && IsDigit(s[i])) {
-      take_digit(s[i]);
-      if (digits >= 19 && !exact) ++exponent;
-      ++i;
-    }
+  size_t digits = 0;          // integer and fraction digits, leading zeros included
+  size_t integer_digits = 0;  // of a number that does not start "0"
+  if (*p == '0') {
+    ++p;  // JSON allows no other digit after a leading zero: the caller sees it
+  } else if (IsDigit(*p)) {
+    integer_digits = digits = DigitRun(p, end, &mantissa);
+    p += digits;
   } else {
     return 0;
   }
-  if (i < n && s[i] == '.') {
-    ++i;
-    if (i >= n || !IsDigit(s[i])) return 0;
-    while (i < n && IsDigit(s[i])) {
-      const bool was_exact = exact;
-      take_digit(s[i]);
-      if (exact || was_exact != exact) --exponent;
-      ++i;
-    }
+  int64_t exponent = 0;
+  if (p < end && *p == '.') {
+    ++p;
+    const size_t fraction = DigitRun(p, end, &mantissa);
+    if (fraction == 0) return 0;
+    p += fraction;
+    digits += fraction;
+    exponent = -int64_t(fraction);
   }
-  if (i < n && (s[i] == 'e' || s[i] == 'E')) {
-    ++i;
+  int64_t written_exponent = 0;
+  if (p < end && (*p == 'e' || *p == 'E')) {
+    ++p;
     bool exp_negative = false;
-    if (i < n && (s[i] == '+' || s[i] == '-')) exp_negative = s[i++] == '-';
-    if (i >= n || !IsDigit(s[i])) return 0;
-    int e = 0;
-    while (i < n && IsDigit(s[i])) {
-      if (e < 100000) e = e * 10 + (s[i] - '0');
-      ++i;
+    if (p < end && (*p == '+' || *p == '-')) exp_negative = *p++ == '-';
+    if (p >= end || !IsDigit(*p)) return 0;
+    while (p < end && IsDigit(*p)) {
+      if (written_exponent < 100000) written_exponent = written_exponent * 10 + (*p - '0');
+      ++p;
     }
-    exponent += exp_negative ? -e : e;
+    if (exp_negative) written_exponent = -written_exponent;
+    exponent += written_exponent;
   }
-  if (exact && mantissa < (uint64_t(1) << 53) && exponent >= -22 && exponent <= 22) {
+  const size_t length = size_t(p - begin);
+  if (digits <= 19 && mantissa < (uint64_t(1) << 53) && exponent >= -22 && exponent <= 22) {
     double v = double(mantissa);
     v = exponent >= 0 ? v * kExactPowersOfTen[exponent] : v / kExactPowersOfTen[-exponent];
     *out = negative ? -v : v;
   } else {
-    // digits + exponent is the decimal order of the value (it lies in
-    // [10^(order-1), 10^order)): out of range at order <= 0 is underflow.
-    *out = ParseWithFromChars(s.substr(0, i), digits + exponent <= 0);
+    // The value lies in [10^(order-1), 10^order) with order = integer digits
+    // + written exponent, give or take the fraction's leading zeros: out of
+    // range at order <= 0 is underflow, above it overflow.
+    *out = ParseWithFromChars(s.substr(0, length), int64_t(integer_digits) + written_exponent <= 0);
   }
-  return i;
+  return length;
 }
 
 size_t JsonNumberLength(std::string_view s) {

@@ -82,7 +82,10 @@ TEST(JsonNumber, FastPathAgreesWithFromCharsOnTypicalCoordinates) {
       if (k == dot && k > 0) text += '.';
       text += char('0' + (k == 0 && n > 1 ? 1 + rng() % 9 : rng() % 10));
     }
-    if (flag(rng) == 1) text += "e" + std::to_string(exp(rng));
+    if (flag(rng) == 1) {
+      text += 'e';
+      text += std::to_string(exp(rng));
+    }
     double want = 0;
     std::from_chars(text.data(), text.data() + text.size(), want);
     const auto got = ParseJsonNumber(text);
@@ -95,6 +98,99 @@ TEST(JsonNumber, FastPathAgreesWithFromCharsOnTypicalCoordinates) {
     std::from_chars(text, text + std::strlen(text), want);
     EXPECT_EQ(*ParseJsonNumber(text), want) << text;
   }
+}
+
+// The grammar written out character by character, as the parser once was:
+// the length of the JSON number at the start of `s`, 0 when there is none.
+size_t ReferenceLength(std::string_view s) {
+  auto digit = [&](size_t i) { return i < s.size() && s[i] >= '0' && s[i] <= '9'; };
+  size_t i = 0;
+  if (i < s.size() && s[i] == '-') ++i;
+  if (!digit(i)) return 0;
+  if (s[i] == '0') {
+    ++i;
+  } else {
+    while (digit(i)) ++i;
+  }
+  if (i < s.size() && s[i] == '.') {
+    ++i;
+    if (!digit(i)) return 0;
+    while (digit(i)) ++i;
+  }
+  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+    if (!digit(i)) return 0;
+    while (digit(i)) ++i;
+  }
+  return i;
+}
+
+// ParseJsonNumberPrefix on `text` against the plain grammar (the length) and
+// from_chars (the value, bit for bit, where it is in range; JSON's answer for
+// out of range is checked above). True when a value was compared.
+bool MatchesTheReferences(const std::string& text) {
+  double got = 0;
+  const size_t len = ParseJsonNumberPrefix(text, &got);
+  EXPECT_EQ(len, ReferenceLength(text)) << "'" << text << "'";
+  if (len == 0 || len != ReferenceLength(text)) return false;
+  double want = 0;
+  const auto r = std::from_chars(text.data(), text.data() + len, want);
+  EXPECT_EQ(size_t(r.ptr - text.data()), len) << "'" << text << "'";
+  if (r.ec == std::errc::result_out_of_range) return false;
+  EXPECT_EQ(std::memcmp(&got, &want, sizeof got), 0) << "'" << text.substr(0, len) << "': " << got << " vs " << want;
+  return true;
+}
+
+// The eight-digits-at-a-time scan: every length of digit run, on both sides
+// of the point, ended by every byte (the ASCII neighbours of the digits '/'
+// and ':', bytes >= 0x80, NUL) or by the end of the text, with from_chars as
+// the reference value and the plain grammar as the reference length.
+TEST(JsonNumber, DigitRunsOfEveryLengthEndWhereTheGrammarSays) {
+  std::mt19937_64 rng(5);
+  auto digits = [&](int n, bool nonzero_first) {
+    std::string d;
+    for (int k = 0; k < n; ++k) d += char('0' + ((k == 0 && nonzero_first) ? 1 + rng() % 9 : rng() % 10));
+    return d;
+  };
+  const std::string enders[] = {"", "/", ":", ",", "]", " ", std::string(1, '\0'), "\x80", "\xff", "x", ".", "e", "-"};
+  int checked = 0;
+  for (int int_len = 1; int_len <= 25; ++int_len) {
+    for (int frac_len = 0; frac_len <= 25; ++frac_len) {
+      for (const std::string& ender : enders) {
+        std::string text = (rng() & 1) ? "-" : "";
+        text += digits(int_len, true);
+        if (frac_len > 0) {
+          text += '.';
+          text += digits(frac_len, false);
+        }
+        if (rng() % 4 == 0) {
+          text += 'e';
+          text += std::to_string(int(rng() % 60) - 30);
+        }
+        text += ender;
+        checked += MatchesTheReferences(text);
+        if (::testing::Test::HasFailure()) return;
+      }
+    }
+  }
+  EXPECT_GT(checked, 5000);
+}
+
+// Random strings over the characters numbers are made of (and their
+// neighbours): the parser's length is the grammar's, its value from_chars'.
+TEST(JsonNumber, RandomTextParsesAsTheGrammarSays) {
+  std::mt19937_64 rng(8);
+  const std::string alphabet = "0123456789000111999.-+eE/: x";
+  int numbers = 0;
+  for (int i = 0; i < 300000; ++i) {
+    std::string text;
+    const int n = 1 + int(rng() % 30);
+    for (int k = 0; k < n; ++k) text += alphabet[rng() % alphabet.size()];
+    numbers += MatchesTheReferences(text);
+    if (::testing::Test::HasFailure()) return;
+  }
+  EXPECT_GT(numbers, 30000);
 }
 
 TEST(JsonNumber, FormatsIntegersWithoutAFractionAndNonFiniteAsNull) {
