@@ -21,7 +21,15 @@
 // requests then carry X-Response-Bytes: SIZE, which baseline-server answers
 // with a body of exactly that size. So the baseline moves the same bytes in
 // both directions as terrain-server, without parsing or computing anything.
+//
+// The client keeps the memory it frees (mallopt at start): httplib allocates
+// each answer's body afresh, and with glibc's defaults the client gave the
+// pages back and faulted them in again on every answer of ~1 MB. How often
+// depended on the server's timing: against terrain-server it spent half its
+// time in page faults and capped binary batches at 0.57 of what the server
+// could do, against the baseline almost none (docs/performance.md).
 #include <httplib.h>
+#include <malloc.h>
 
 #include <algorithm>
 #include <atomic>
@@ -153,6 +161,10 @@ double Percentile(std::vector<uint32_t>& v, double p) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Freed memory stays in the heap (no trim), and blocks up to 32 MiB (the
+  // largest threshold glibc takes) come from the heap, not from fresh mmaps.
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
   const Options o = Parse(argc, argv);
   const char* content_type = o.format == "binary" ? "application/octet-stream" : "application/json";
   std::vector<Worker> workers(size_t(o.connections));

@@ -49,12 +49,16 @@ uint32_t EightDigits(uint64_t v) {
 // *mantissa (modulo 2^64: callers use it only for runs of 19 digits in all).
 // Eight bytes a step, without a branch per character: a digit run of a
 // coordinate ends at an unpredictable place.
-size_t DigitRun(const char* p, const char* end, uint64_t* mantissa) {
+[[gnu::always_inline]] inline size_t DigitRun(const char* p, const char* end, uint64_t* mantissa) {
   size_t run = 0;
   while (true) {
     uint64_t word = 0;  // bytes past the end stay 0, which is not a digit
     const size_t available = size_t(end - p);
-    std::memcpy(&word, p, available < 8 ? available : 8);
+    if (available >= 8) [[likely]] {
+      std::memcpy(&word, p, 8);  // one load (a copy of variable length would stall the load after it)
+    } else {
+      std::memcpy(&word, p, available);
+    }
     if constexpr (std::endian::native == std::endian::big) word = __builtin_bswap64(word);
     const uint64_t value = word ^ 0x3030303030303030ull;  // a digit byte becomes 0-9
     // High bit of each byte that is not 0-9 (no carry crosses a byte).
