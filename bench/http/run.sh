@@ -4,7 +4,7 @@
 #     (the ceiling of the HTTP library on this machine), and
 #   - Valhalla's /height (pyvalhalla's valhalla_service) over the same DEM.
 #
-#   bench/http/run.sh            # whole run, about 9.5 minutes on 2 cores
+#   bench/http/run.sh            # whole run, about 16 minutes on 2 cores
 #
 # Single-point GET: wrk (Lua scripts in this folder, random in-bounds points) at
 # 1, 16 and 64 connections, ours and the baseline interleaved, then Valhalla.
@@ -13,9 +13,11 @@
 # Every measurement is repeated RUNS times; the summary gives medians, and ratios
 # taken run by run. Raw output and the summary land in OUT_DIR.
 #
-# Environment (defaults): RUNS=3 DURATION=10 (s per wrk run) BATCH_DURATION=5
+# Environment (defaults): RUNS=4 (even: each server goes first equally often)
+# DURATION=10 (s per wrk run) BATCH_DURATION=5 SETTLE=2 (s of quiet before each run)
 # CONNS="1 16 64" THREADS=64 (both servers' worker pools; terrain-server's default)
-# BATCH_SIZES="100 1000 100000 1000000" VALHALLA=1 VALHALLA_SIZES="100 1000"
+# BATCH_SIZES="100 1000 100000 1000000" (CONNS or BATCH_SIZES empty: that part is skipped)
+# VALHALLA=1 VALHALLA_SIZES="100 1000"
 # VALHALLA_CONCURRENCY=$(nproc) BUILD_DIR=build OUT_DIR=/tmp/terrain-http-bench/DATE
 # VALHALLA_WORK=/tmp/terrain-bench-valhalla (venv, .hgt tile, config: never in the repo)
 #
@@ -28,14 +30,15 @@ ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 HERE=$ROOT/bench/http
 BUILD=${BUILD_DIR:-$ROOT/build}
 OUT=${OUT_DIR:-/tmp/terrain-http-bench/$(date +%Y%m%d-%H%M%S)}
-RUNS=${RUNS:-3}
+RUNS=${RUNS:-4}
 DURATION=${DURATION:-10}
 BATCH_DURATION=${BATCH_DURATION:-5}
-CONNS=${CONNS:-"1 16 64"}
+CONNS=${CONNS-"1 16 64"}  # empty: no single-point runs
 THREADS=${THREADS:-64}
-BATCH_SIZES=${BATCH_SIZES:-"100 1000 100000 1000000"}
+BATCH_SIZES=${BATCH_SIZES-"100 1000 100000 1000000"}  # empty: no batches
 VALHALLA=${VALHALLA:-1}
 VALHALLA_SIZES=${VALHALLA_SIZES:-"100 1000"}
+SETTLE=${SETTLE:-2}  # s of quiet before each measurement
 VALHALLA_CONCURRENCY=${VALHALLA_CONCURRENCY:-$(nproc)}
 VALHALLA_WORK=${VALHALLA_WORK:-/tmp/terrain-bench-valhalla}
 # terrain "demo" (data/demo: the Jacksboro DEM) in local x/z, and the same DEM's
@@ -171,6 +174,7 @@ point() {
   local t=2; [ "$c" -lt 2 ] && t=1  # wrk needs connections >= threads
   local label="point:$server:c$c:$run"
   ensure_alive
+  sleep "$SETTLE"  # let the previous run's server drain its work (Valhalla's queue) first
   BENCH_LABEL=$label BENCH_BOUNDS=$bounds wrk -t"$t" -c"$c" -d"${DURATION}s" --latency -s "$HERE/$script" \
     "http://127.0.0.1:$port" > "$OUT/wrk-$server-c$c-r$run.txt" 2>&1 || true
   grep '^RESULT' "$OUT/wrk-$server-c$c-r$run.txt" | tee -a "$RESULTS" >&2 || log "wrk failed: $label"
@@ -196,6 +200,7 @@ done
 batch() {
   local run=$1 server=$2 format=$3 n=$4 port=$5; shift 5
   local c=2; [ "$n" -le 1000 ] && c=4
+  sleep "$SETTLE"
   "$BIN/batch-load" --port "$port" --format "$format" --points "$n" --connections "$c" \
     --duration "$BATCH_DURATION" --seed "$run" --label "batch-$format:$server:$n:$run" "$@" \
     2>> "$OUT/batch-load.stderr" | tee -a "$RESULTS" >&2 || log "batch-load failed: $server $format $n"
