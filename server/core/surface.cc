@@ -513,7 +513,7 @@ detail::GridBatchView BatchViewOf(const KernelView& k, SampleType type, bool nor
   return detail::GridBatchView{k.origin_x, k.origin_z, k.spacing_x, k.spacing_z, k.max_c, k.max_d,
                                k.cols - 2, k.rows - 2, k.tile_step_rows, k.tile_step_cols,
                                k.tile_shift_rows, k.tile_shift_cols,
-                               k.tile_step_rows == 0 ? 0 : (k.rows - 1) / k.tile_step_rows, k.tile_cols, k.tile_width,
+                               (k.rows - 1) / k.tile_step_rows, k.tile_cols, k.tile_width,
                                k.tiles, k.scale, k.offset, k.nodata, type, normalize, k.triangulation,
                                k.rows_run_north};
 }

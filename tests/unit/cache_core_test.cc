@@ -24,10 +24,6 @@
 namespace terrain::testing {
 namespace {
 
-bool SameAnswer(double a, double b) {
-  return std::bit_cast<uint64_t>(a) == std::bit_cast<uint64_t>(b) || (std::isnan(a) && std::isnan(b));
-}
-
 // Hands out fresh copies of prepared tiles, so eviction really frees memory;
 // each copy's owner records its destruction. Can be told to fail a tile or
 // to be slow.

@@ -10,6 +10,7 @@
 // Everything here is deterministic given the std::mt19937_64 passed in.
 #pragma once
 
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <optional>
@@ -22,6 +23,12 @@
 #include "unit/mesh_oracle.h"
 
 namespace terrain::testing {
+
+// Two answers of a height query are the same: bit-equal, or both NaN (a
+// batch promises only "NaN where there is no height").
+inline bool SameAnswer(double a, double b) {
+  return std::bit_cast<uint64_t>(a) == std::bit_cast<uint64_t>(b) || (std::isnan(a) && std::isnan(b));
+}
 
 // The contract's decoding rule (API.md section 2), written out independently:
 // value * scale + offset, unsigned integers first mapped to [0, 1] when

@@ -18,11 +18,6 @@
 namespace terrain::testing {
 namespace {
 
-// Bit-equal, or both NaN (the batch only promises "NaN where there is none").
-bool SameAnswer(double a, double b) {
-  return std::bit_cast<uint64_t>(a) == std::bit_cast<uint64_t>(b) || (std::isnan(a) && std::isnan(b));
-}
-
 struct BatchWorld {
   Surface surface;
   std::vector<Point2> points;

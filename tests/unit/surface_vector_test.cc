@@ -19,10 +19,6 @@
 namespace terrain::testing {
 namespace {
 
-bool SameAnswer(double a, double b) {
-  return std::bit_cast<uint64_t>(a) == std::bit_cast<uint64_t>(b) || (std::isnan(a) && std::isnan(b));
-}
-
 struct WorldCase {
   SampleType type;
   bool normalize;
