@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cctype>
 #include <cmath>
 #include <cerrno>
 #include <cstdint>
@@ -178,14 +179,34 @@ Status RawDimensions(const std::string& path, const RawFormat& format, std::uint
   return Status::Ok();
 }
 
-// Opens an image for its heights and checks it has pixels to read. Keeps
-// RGBA values as stored: by default OIIO premultiplies colour by alpha,
+// Opens an image for its heights and checks it has pixels to read.
+//
+// The decoder is the one the extension names, with no fallback: given a file
+// its own decoder refuses, OIIO's open() tries every other format, and a
+// damaged .png then decoded as a 17480 x 18701 camera RAW that asked LibRaw
+// for 2.6 GB (found by fuzz_png_tile). A misnamed file is an error to fix,
+// not a guess.
+//
+// Keeps RGBA values as stored: by default OIIO premultiplies colour by alpha,
 // which would change the height channel of an image with alpha.
 Status OpenHeightImage(const std::string& path, std::unique_ptr<OIIO::ImageInput>* out) {
+  std::string ext = fs::path(path).extension().string();
+  // create() given a bare extension picks that plugin alone; its table is lower case.
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return char(std::tolower(ch)); });
+  auto in = ext.size() > 1 ? OIIO::ImageInput::create(ext.substr(1)) : nullptr;
+  if (!in) {
+    OIIO::geterror();  // clear create()'s message; ours names the file
+    return InvalidArgument(path + ": no image reader for " +
+                           (ext.size() > 1 ? "'" + ext + "' files" : "a file without an extension") +
+                           "; images are chosen by extension (.png, .tif, .exr, ...), RAW files are "
+                           ".raw, .r16, .r32, .bin or .hgt");
+  }
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);
-  auto in = OIIO::ImageInput::open(path, &config);
-  if (!in) return DataLoss(path + ": cannot read image: " + OneLine(OIIO::geterror()));
+  OIIO::ImageSpec opened;
+  if (!in->open(path, opened, config)) {
+    return DataLoss(path + ": cannot read image as " + in->format_name() + ": " + OneLine(in->geterror()));
+  }
   const OIIO::ImageSpec& spec = in->spec();
   if (spec.nchannels < 1 || spec.width < 1 || spec.height < 1) {
     return DataLoss(path + ": image has no pixels or no channels");

@@ -15,6 +15,8 @@
 #include "api/points_parser.h"
 #include "core/profile.h"
 #include "core/surface.h"
+#include "io/tile_reader.h"
+#include "unit/temp_dir.h"
 
 namespace terrain::api {
 namespace {
@@ -101,6 +103,24 @@ TEST(FuzzRegression, ProfileTooManySamplesOnAnEnormousPathIsAnErrorNotUB) {
   EXPECT_EQ(out.status().code(), StatusCode::kResourceExhausted);
   EXPECT_NE(out.status().message().find("the profile would have 47187928644718"), std::string::npos)
       << out.status().message();
+}
+
+// fuzz_png_tile found it: a damaged PNG that OIIO, trying every decoder in
+// turn, read as a 17480 x 18701 camera RAW, and LibRaw asked for 2.6 GB.
+// The decoder its extension names refuses it, and no other is tried.
+TEST(FuzzRegression, DamagedPngIsNotTriedAsAnotherFormat) {
+  testing::TempDir dir("terrain_fuzz_regression");
+  const std::vector<uint8_t> bytes = {
+      0x38, 0xa3, 0x09, 0x52, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x0d, 0x49, 0x48, 0x44, 0x52, 0x00, 0x00,
+      0x00, 0x04, 0x00, 0x00, 0x00, 0x02, 0x10, 0x00, 0x00, 0x00, 0x00, 0x0a, 0x53, 0xfe, 0xfc, 0x00, 0x00, 0x00,
+      0x53, 0x00, 0x44, 0x41, 0x54, 0x78, 0x9c, 0x63, 0x60, 0x60, 0x60, 0x60, 0xfc, 0x0b, 0x04, 0x51, 0x87, 0x81,
+      0x81, 0x9d, 0x81, 0x83, 0x93, 0x81, 0x0b, 0x00, 0x1b, 0x48, 0x02, 0x4f, 0x0b, 0x04, 0x92, 0xf0, 0x00, 0x00,
+      0x00, 0x00, 0x49, 0x45, 0x4e, 0x44, 0xae, 0x42, 0x60, 0x82};
+  const std::string path = dir.Write("oom.png", bytes);
+  const Result<Tile> t = ReadImageTile(path, false);
+  ASSERT_FALSE(t.ok());
+  EXPECT_EQ(t.status().code(), StatusCode::kDataLoss);
+  EXPECT_EQ(t.status().message(), path + ": cannot read image as png: Not a PNG file");
 }
 
 }  // namespace

@@ -120,7 +120,52 @@ TEST(ImageTileTest, GarbageIsNotAnImage) {
   const std::string path = dir.Write("junk.png", {'n', 'o', 't', ' ', 'a', ' ', 'p', 'n', 'g'});
   Result<Tile> t = ReadImageTile(path, false);
   ASSERT_FALSE(t.ok());
-  EXPECT_TRUE(Contains(t.status().message(), path + ": cannot read image: ")) << t.status().message();
+  EXPECT_EQ(t.status().code(), StatusCode::kDataLoss);
+  EXPECT_EQ(t.status().message(), path + ": cannot read image as png: Not a PNG file");
+}
+
+TEST(ImageTileTest, ExtensionsChooseTheReaderInAnyCase) {
+  TempDir dir;
+  for (const char* name : {"upper.PNG", "mixed.Png"}) {
+    const std::string path = dir.File(name);
+    WriteImage(dir.File("lower.png"), 2, 1, 1, OIIO::TypeDesc::UINT8, std::vector<uint8_t>{7, 9});
+    fs::rename(dir.File("lower.png"), path);
+    Result<Tile> t = ReadImageTile(path, false);
+    ASSERT_TRUE(t.ok()) << t.status().message();
+    EXPECT_EQ(t->RawAt(0, 1), 9);
+  }
+}
+
+TEST(ImageTileTest, TiffNamedPngIsAnErrorThatNamesTheDecoder) {
+  TempDir dir;
+  const std::string tif = dir.File("real.tif");
+  WriteImage(tif, 2, 2, 1, OIIO::TypeDesc::UINT16, std::vector<uint16_t>{1, 2, 3, 4});
+  ASSERT_TRUE(ReadImageTile(tif, false).ok());
+  const std::string png = dir.File("misnamed.png");
+  fs::copy_file(tif, png);
+  Result<Tile> t = ReadImageTile(png, false);
+  ASSERT_FALSE(t.ok());
+  EXPECT_EQ(t.status().message(), png + ": cannot read image as png: Not a PNG file");
+}
+
+TEST(ImageTileTest, ExtensionWithoutAReaderIsRefusedBeforeReading) {
+  TempDir dir;
+  const std::string tif = dir.File("real.tif");
+  WriteImage(tif, 2, 2, 1, OIIO::TypeDesc::UINT16, std::vector<uint16_t>{1, 2, 3, 4});
+  for (const char* name : {"heights.xyz", "heights"}) {
+    const std::string path = dir.File(name);
+    fs::copy_file(tif, path);
+    Result<Tile> t = ReadImageTile(path, false);
+    ASSERT_FALSE(t.ok()) << name;
+    EXPECT_EQ(t.status().code(), StatusCode::kInvalidArgument);
+    const std::string& msg = t.status().message();
+    EXPECT_TRUE(Contains(msg, path + ": no image reader for ")) << msg;
+    EXPECT_TRUE(Contains(msg, "images are chosen by extension")) << msg;
+  }
+  Result<Tile> t = ReadImageTile(dir.File("heights.xyz"), false);
+  EXPECT_TRUE(Contains(t.status().message(), "'.xyz' files")) << t.status().message();
+  t = ReadImageTile(dir.File("heights"), false);
+  EXPECT_TRUE(Contains(t.status().message(), "a file without an extension")) << t.status().message();
 }
 
 TEST(ImageTileTest, ThirtyTwoBitIntegerTiffIsUnsupported) {
