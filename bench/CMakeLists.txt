@@ -5,3 +5,8 @@ target_link_libraries(surface_bench PRIVATE terrain::core benchmark::benchmark T
 # The geometry queries: placements and ray casts.
 add_executable(geometry_bench geometry_bench.cc)
 target_link_libraries(geometry_bench PRIVATE terrain::core benchmark::benchmark Threads::Threads terrain_warnings)
+# The batch route in process (Service::Handle, the JSON parser): the server's
+# CPU a point without the network.
+add_executable(api_bench api_bench.cc)
+target_link_libraries(api_bench PRIVATE terrain::api terrain::io benchmark::benchmark Threads::Threads terrain_warnings)
+target_compile_definitions(api_bench PRIVATE TERRAIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

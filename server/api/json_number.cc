@@ -1,5 +1,6 @@
 #include "api/json_number.h"
 
+#include <algorithm>
 #include <bit>
 #include <charconv>
 #include <cstring>
@@ -123,7 +124,9 @@ size_t ParseJsonNumberPrefix(std::string_view s, double* out) {
   if (digits <= 19 && mantissa < (uint64_t(1) << 53) && exponent >= -22 && exponent <= 22) {
     double v = double(mantissa);
     v = exponent >= 0 ? v * kExactPowersOfTen[exponent] : v / kExactPowersOfTen[-exponent];
-    *out = negative ? -v : v;
+    // The sign as a bit, not a branch: coordinates' signs are random, and a
+    // mispredicted branch here cost about a quarter of the parse.
+    *out = std::bit_cast<double>(std::bit_cast<uint64_t>(v) | (uint64_t(negative) << 63));
   } else {
     // The value lies in [10^(order-1), 10^order) with order = integer digits
     // + written exponent, give or take the fraction's leading zeros: out of
@@ -149,6 +152,37 @@ void AppendJsonNumber(std::string& out, double value) {
   char buf[32];
   const auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, value);
   out.append(buf, ec == std::errc() ? size_t(ptr - buf) : 0);
+}
+
+namespace {
+
+// The longest shortest-round-trip double, "-2.2250738585072014e-308".
+constexpr size_t kMaxNumberChars = 24;
+
+// Writes `value` or null at `out`, which has room for kMaxNumberChars; returns the end.
+char* WriteJsonNumberOrNull(char* out, double value) {
+  if (!std::isfinite(value)) return static_cast<char*>(std::memcpy(out, "null", 4)) + 4;
+  return std::to_chars(out, out + kMaxNumberChars, value).ptr;
+}
+
+}  // namespace
+
+void AppendJsonNumbersOrNull(std::string& out, std::span<const double> values) {
+  // Chunks bound what resize() zero-fills beyond the text to one chunk's
+  // slack, which stays in cache; the text itself is written once.
+  constexpr size_t kChunk = 256;
+  size_t used = out.size();
+  for (size_t begin = 0; begin < values.size(); begin += kChunk) {
+    const size_t end = std::min(values.size(), begin + kChunk);
+    out.resize(used + (end - begin) * (kMaxNumberChars + 1));
+    char* p = out.data() + used;
+    for (size_t i = begin; i < end; ++i) {
+      if (i) *p++ = ',';
+      p = WriteJsonNumberOrNull(p, values[i]);
+    }
+    used = size_t(p - out.data());
+  }
+  out.resize(used);
 }
 
 void AppendJsonNumberOrNull(std::string& out, double value) {

@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -31,5 +32,10 @@ void AppendJsonNumber(std::string& out, double value);
 
 // Appends `value`, or `null` when it is NaN or infinite.
 void AppendJsonNumberOrNull(std::string& out, double value);
+
+// Appends the values as AppendJsonNumberOrNull would, separated by commas
+// ("1.5,null,2"): the body of a JSON array. Writes straight into `out` a
+// few hundred numbers at a time, without a copy or a capacity check a number.
+void AppendJsonNumbersOrNull(std::string& out, std::span<const double> values);
 
 }  // namespace terrain::api

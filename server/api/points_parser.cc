@@ -13,7 +13,6 @@
 namespace terrain::api {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // A one-pass scanner over the exact shapes this route takes. Every method
 // returns false after recording the first error.

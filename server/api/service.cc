@@ -638,10 +638,7 @@ ApiResponse Service::HandleHeights(const Entry& entry, const ApiRequest& request
   // 24 characters is the longest shortest-round-trip double, plus a comma.
   body.reserve(n * 25 + 16);
   body += "{\"heights\":[";
-  for (size_t i = 0; i < n; ++i) {
-    if (i) body += ',';
-    AppendJsonNumberOrNull(body, scratch.heights[i]);
-  }
+  AppendJsonNumbersOrNull(body, scratch.heights);
   body += "]}";
   return JsonResponse(std::move(body), n);
 }

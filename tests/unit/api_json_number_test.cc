@@ -1,11 +1,13 @@
 // The strict JSON number grammar of query strings and bodies, and the
 // shortest round-trip formatting of answers.
+#include <bit>
 #include <charconv>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <random>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -204,6 +206,33 @@ TEST(JsonNumber, FormatsIntegersWithoutAFractionAndNonFiniteAsNull) {
   s += ',';
   AppendJsonNumberOrNull(s, 0.1);
   EXPECT_EQ(s, "null,null,0.1");
+}
+
+// The chunked array writer against one AppendJsonNumberOrNull a value,
+// across chunk edges (256 values), after existing text, with NaN, infinities,
+// the longest doubles (24 characters) and random bit patterns.
+TEST(JsonNumber, ArrayWriterWritesWhatOneNumberAtATimeWrites) {
+  std::mt19937_64 rng(11);
+  const double inf = std::numeric_limits<double>::infinity();
+  const std::vector<double> special = {-2.2250738585072014e-308, -1.7976931348623157e+308, -5e-324, -0.0, 0.0,
+                                       std::nan(""), inf, -inf, 553.2462158203125, 1e21, 1e-7};
+  for (size_t n : {size_t(0), size_t(1), size_t(2), size_t(255), size_t(256), size_t(257), size_t(513), size_t(2000)}) {
+    std::vector<double> values(n);
+    for (size_t i = 0; i < n; ++i) {
+      values[i] = i % 7 == 0 ? special[(i / 7) % special.size()] : std::bit_cast<double>(rng());
+    }
+    std::string expected = "{\"heights\":[";
+    for (size_t i = 0; i < n; ++i) {
+      if (i) expected += ',';
+      AppendJsonNumberOrNull(expected, values[i]);
+    }
+    std::string got = "{\"heights\":[";
+    AppendJsonNumbersOrNull(got, values);
+    EXPECT_EQ(got, expected) << n << " values";
+  }
+  std::string longest;
+  AppendJsonNumbersOrNull(longest, std::vector<double>(300, -2.2250738585072014e-308));
+  EXPECT_EQ(longest.size(), 300 * 24 + 299);
 }
 
 }  // namespace

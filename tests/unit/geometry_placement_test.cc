@@ -58,6 +58,9 @@ PlacementStatus Expected(QueryStatus s) {
     case QueryStatus::kNoData: return PlacementStatus::kNoData;
     // Finite coordinates too far to locate are simply not on the terrain.
     case QueryStatus::kInvalid: return PlacementStatus::kOutOfBounds;
+    // A tile that cannot be loaded now is ground without a height (the
+    // handler then answers 503 from the thread's TileFailureScope).
+    case QueryStatus::kUnavailable: return PlacementStatus::kNoData;
   }
   return PlacementStatus::kInvalid;
 }

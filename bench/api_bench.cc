@@ -1,0 +1,134 @@
+// The batch route without the network: Service::Handle on POST
+// /v1/terrains/demo/heights over the sample terrain (data/demo), with the
+// bodies bench/http/batch-load sends ({"points": [[x, z], ...]} with three
+// decimals, or binary float64 pairs), and the JSON parser on its own. So
+// the server's CPU a point is measured apart from the HTTP library, the
+// kernel's TCP work and the client, which share the 2 cores in
+// bench/http/run.sh. items/s counts points; ns/point = 1e9 / items_per_second.
+//
+//   build/bin/api_bench [--benchmark_filter=...]   (run from anywhere)
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <utility>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "api/points_parser.h"
+#include "api/service.h"
+#include "io/terrain_loader.h"
+
+namespace {
+
+using terrain::Point2;
+using terrain::api::ApiRequest;
+using terrain::api::ApiResponse;
+using terrain::api::Service;
+
+// The demo terrain's local bounds (bench/http/run.sh's OURS_BOUNDS).
+constexpr double kMinX = -14304, kMaxX = 14304, kMinZ = -14800, kMaxZ = 14800;
+
+std::vector<Point2> RandomPoints(size_t n) {
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> ux(kMinX, kMaxX), uz(kMinZ, kMaxZ);
+  std::vector<Point2> points(n);
+  for (Point2& p : points) {
+    // Rounded to the three decimals the JSON body carries, so both forms ask the same.
+    p.x = std::round(ux(rng) * 1000) / 1000;
+    p.z = std::round(uz(rng) * 1000) / 1000;
+  }
+  return points;
+}
+
+// batch-load's JSON body for the same points.
+std::string JsonBody(const std::vector<Point2>& points) {
+  std::string body = "{\"points\":[";
+  char buf[64];
+  for (size_t i = 0; i < points.size(); ++i) {
+    const int n = std::snprintf(buf, sizeof buf, "%s[%.3f,%.3f]", i ? "," : "", points[i].x, points[i].z);
+    body.append(buf, size_t(n));
+  }
+  body += "]}";
+  return body;
+}
+
+std::string BinaryBody(const std::vector<Point2>& points) {
+  return std::string(reinterpret_cast<const char*>(points.data()), points.size() * sizeof(Point2));
+}
+
+// Bodies made once per size and form: Google Benchmark calls a benchmark
+// several times, and snprintf of a million points would crowd a profile.
+const std::string& Body(size_t n, bool binary) {
+  static std::map<std::pair<size_t, bool>, std::string> bodies;
+  std::string& body = bodies[{n, binary}];
+  if (body.empty()) body = binary ? BinaryBody(RandomPoints(n)) : JsonBody(RandomPoints(n));
+  return body;
+}
+
+Service& DemoService() {
+  static Service* service = [] {
+    auto terrains = terrain::LoadTerrains(TERRAIN_SOURCE_DIR "/data/demo/terrain.json");
+    if (!terrains.ok()) {
+      std::fprintf(stderr, "api_bench: cannot load the demo terrain: %s\n", terrains.status().message().c_str());
+      std::exit(1);
+    }
+    return new Service(std::move(terrains).value(), {});
+  }();
+  return *service;
+}
+
+void HandleBatch(benchmark::State& state, bool binary) {
+  const size_t n = size_t(state.range(0));
+  const std::string& body = Body(n, binary);
+  Service& service = DemoService();
+  ApiRequest request;
+  request.method = "POST";
+  request.path = "/v1/terrains/demo/heights";
+  request.content_type = binary ? "application/octet-stream" : "application/json";
+  request.body = body;
+  size_t answer_bytes = 0;
+  for (auto _ : state) {
+    ApiResponse response = service.Handle(request);
+    if (response.status != 200) {
+      state.SkipWithError(("status " + std::to_string(response.status) + ": " + response.body.substr(0, 200)).c_str());
+      return;
+    }
+    answer_bytes = response.body.size();
+    benchmark::DoNotOptimize(response.body.data());
+  }
+  state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(n));
+  state.counters["body_bytes_per_point"] = double(body.size()) / double(n);
+  state.counters["answer_bytes_per_point"] = double(answer_bytes) / double(n);
+}
+
+void BM_HandleJson(benchmark::State& state) { HandleBatch(state, false); }
+void BM_HandleBinary(benchmark::State& state) { HandleBatch(state, true); }
+
+// The parser alone, on the same JSON bodies.
+void BM_ParsePointsJson(benchmark::State& state) {
+  const size_t n = size_t(state.range(0));
+  const std::string& body = Body(n, false);
+  std::vector<Point2> out;
+  for (auto _ : state) {
+    auto error = terrain::api::ParsePointsJson(body, n, out, nullptr);
+    if (error) {
+      state.SkipWithError(error->message.c_str());
+      return;
+    }
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(n));
+}
+
+BENCHMARK(BM_HandleJson)->Arg(1000)->Arg(100000)->Arg(1000000)->UseRealTime();
+BENCHMARK(BM_HandleBinary)->Arg(1000)->Arg(100000)->Arg(1000000)->UseRealTime();
+BENCHMARK(BM_ParsePointsJson)->Arg(1000)->Arg(100000)->Arg(1000000)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
