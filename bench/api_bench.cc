@@ -9,6 +9,14 @@
 //   build/bin/api_bench [--benchmark_filter=...]   (run from anywhere)
 #include <benchmark/benchmark.h>
 
+#if TERRAIN_BENCH_REFERENCES
+#include <fmt/compile.h>
+#include <fmt/format.h>
+#include <simdjson.h>
+
+#include <iterator>
+#endif
+
 #include <cstdio>
 #include <cmath>
 #include <cstdlib>
@@ -19,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "api/json_number.h"
 #include "api/points_parser.h"
 #include "api/service.h"
 #include "io/terrain_loader.h"
@@ -125,6 +134,82 @@ void BM_ParsePointsJson(benchmark::State& state) {
   state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(n));
 }
 
+// The shortest round-trip formatting of the answers alone: std::to_chars
+// (what the server uses) on heights of the demo terrain.
+std::vector<double> DemoHeights(size_t n) {
+  const std::vector<Point2> points = RandomPoints(n);
+  std::vector<double> heights(n);
+  const auto loaded = terrain::LoadTerrains(TERRAIN_SOURCE_DIR "/data/demo/terrain.json");
+  if (!loaded.ok()) {
+    std::fprintf(stderr, "api_bench: cannot load the demo terrain: %s\n", loaded.status().message().c_str());
+    std::exit(1);
+  }
+  loaded.value()[0]->surface.Heights(points, heights);
+  return heights;
+}
+
+void BM_FormatHeightsToChars(benchmark::State& state) {
+  const std::vector<double> heights = DemoHeights(size_t(state.range(0)));
+  std::string out;
+  for (auto _ : state) {
+    out.clear();
+    terrain::api::AppendJsonNumbersOrNull(out, heights);
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.SetItemsProcessed(int64_t(state.iterations()) * state.range(0));
+}
+
+#if TERRAIN_BENCH_REFERENCES
+// Reference points, built only where the libraries are installed (they are
+// not dependencies of the server): simdjson's On Demand parser on the same
+// bodies, and {fmt}'s Dragonbox formatting of the same heights.
+void BM_ParsePointsSimdjson(benchmark::State& state) {
+  const size_t n = size_t(state.range(0));
+  const simdjson::padded_string padded(Body(n, false));
+  simdjson::ondemand::parser parser;
+  std::vector<Point2> out;
+  out.reserve(n);
+  for (auto _ : state) {
+    out.clear();
+    simdjson::ondemand::document doc = parser.iterate(padded);
+    for (auto field : doc.get_object()) {
+      if (std::string_view(field.unescaped_key()) != "points") {
+        state.SkipWithError("unexpected key");
+        return;
+      }
+      for (auto point : field.value().get_array()) {
+        auto pair = point.get_array();
+        auto it = pair.begin();
+        const double x = *it;
+        ++it;
+        const double z = *it;
+        out.push_back({x, z});
+      }
+    }
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(n));
+}
+
+void BM_FormatHeightsFmt(benchmark::State& state) {
+  const std::vector<double> heights = DemoHeights(size_t(state.range(0)));
+  std::string out;
+  out.reserve(heights.size() * 25);
+  for (auto _ : state) {
+    out.clear();
+    for (size_t i = 0; i < heights.size(); ++i) {
+      if (i) out += ',';
+      fmt::format_to(std::back_inserter(out), FMT_COMPILE("{}"), heights[i]);
+    }
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.SetItemsProcessed(int64_t(state.iterations()) * state.range(0));
+}
+BENCHMARK(BM_ParsePointsSimdjson)->Arg(1000)->Arg(100000)->Arg(1000000)->UseRealTime();
+BENCHMARK(BM_FormatHeightsFmt)->Arg(100000)->UseRealTime();
+#endif
+
+BENCHMARK(BM_FormatHeightsToChars)->Arg(100000)->UseRealTime();
 BENCHMARK(BM_HandleJson)->Arg(1000)->Arg(100000)->Arg(1000000)->UseRealTime();
 BENCHMARK(BM_HandleBinary)->Arg(1000)->Arg(100000)->Arg(1000000)->UseRealTime();
 BENCHMARK(BM_ParsePointsJson)->Arg(1000)->Arg(100000)->Arg(1000000)->UseRealTime();
