@@ -1,6 +1,7 @@
 // Benchmarks of the core's query kernel: Surface::Heights (the batch fast
 // path) and single-point Surface::Height, on
-//   small: 257 x 257 u16 samples in one tile (132 KiB, cache-resident), and
+//   small: 257 x 257 u16 samples in one tile (132 KiB, cache-resident; small_u8:
+//          the same grid as 8-bit samples), and
 //   large: 8193 x 8193 u16 samples as 32 x 32 tiles of 257 (~129 MiB),
 // with random points (uniform over the terrain) and coherent points (a random
 // walk with steps of at most half a cell). Each thread queries its own batch
@@ -37,7 +38,7 @@ uint16_t SyntheticSample(int64_t row, int64_t col) {
   return uint16_t(((row * 3 + col * 5) & 0x7fff) + (h & 0x3ff));
 }
 
-Surface BuildWorld(int tiles_per_side, int tile_size) {
+Surface BuildWorld(int tiles_per_side, int tile_size, bool eight_bit = false) {
   terrain::SurfaceSpec spec;
   spec.layout = {tiles_per_side, tiles_per_side, tile_size, tile_size};
   const int64_t n = int64_t(tiles_per_side) * (tile_size - 1) + 1;
@@ -53,8 +54,15 @@ Surface BuildWorld(int tiles_per_side, int tile_size) {
               SyntheticSample(int64_t(tr) * (tile_size - 1) + i, int64_t(tc) * (tile_size - 1) + j);
         }
       }
-      tiles.push_back(terrain::Tile::FromVector(terrain::SampleType::kU16, tile_size, tile_size,
-                                                std::move(samples), "synthetic"));
+      if (eight_bit) {
+        std::vector<uint8_t> bytes(samples.size());
+        for (size_t k = 0; k < samples.size(); ++k) bytes[k] = uint8_t(samples[k]);
+        tiles.push_back(terrain::Tile::FromVector(terrain::SampleType::kU8, tile_size, tile_size,
+                                                  std::move(bytes), "synthetic"));
+      } else {
+        tiles.push_back(terrain::Tile::FromVector(terrain::SampleType::kU16, tile_size, tile_size,
+                                                  std::move(samples), "synthetic"));
+      }
     }
   }
   terrain::Result<Surface> s = Surface::Create(spec, std::move(tiles));
@@ -67,6 +75,11 @@ Surface BuildWorld(int tiles_per_side, int tile_size) {
 
 const Surface& SmallWorld() {
   static const Surface s = BuildWorld(1, 257);
+  return s;
+}
+// The small world with 8-bit samples (a game's 8-bit heightmap).
+const Surface& SmallWorld8() {
+  static const Surface s = BuildWorld(1, 257, /*eight_bit=*/true);
   return s;
 }
 const Surface& LargeWorld() {
@@ -132,6 +145,8 @@ BENCHMARK_CAPTURE(BM_Heights, small_random, &SmallWorld, Pattern::kRandom)->Thre
 BENCHMARK_CAPTURE(BM_Heights, small_walk, &SmallWorld, Pattern::kWalk)->ThreadRange(1, 2)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Heights, large_random, &LargeWorld, Pattern::kRandom)->ThreadRange(1, 2)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Heights, large_walk, &LargeWorld, Pattern::kWalk)->ThreadRange(1, 2)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Heights, small_u8_random, &SmallWorld8, Pattern::kRandom)->UseRealTime();
+BENCHMARK_CAPTURE(BM_HeightsScalar, small_u8_random, &SmallWorld8, Pattern::kRandom)->UseRealTime();
 BENCHMARK_CAPTURE(BM_HeightsScalar, small_random, &SmallWorld, Pattern::kRandom)->UseRealTime();
 BENCHMARK_CAPTURE(BM_HeightsScalar, small_walk, &SmallWorld, Pattern::kWalk)->UseRealTime();
 BENCHMARK_CAPTURE(BM_HeightsScalar, large_random, &LargeWorld, Pattern::kRandom)->UseRealTime();

@@ -28,7 +28,6 @@ bool VectorBatchKernelActive() { return CpuHasAvx2() && g_vector_kernel_enabled.
 void SetVectorBatchKernel(bool enabled) { g_vector_kernel_enabled.store(enabled, std::memory_order_relaxed); }
 
 bool VectorKernelSupports(const GridBatchView& v) {
-  if (v.type != SampleType::kU16 && v.type != SampleType::kI16 && v.type != SampleType::kF32) return false;
   // Rows, columns, tile indices and sample offsets in a tile live in 32-bit lanes.
   constexpr int64_t kMax = std::numeric_limits<int32_t>::max();
   return v.last_col + 1 <= kMax && v.last_row + 1 <= kMax && v.tile_rows * v.tile_cols <= kMax &&
@@ -45,12 +44,29 @@ struct Corners {
   __m256d a, b, c, d;
 };
 
-// Loads A, B (one 32-bit word at the A sample) and C, D (the word one tile
-// row below) for the lanes in `mask`: two gathers for four cells.
+// Loads A, B (one word at the A sample) and C, D (the word one tile row
+// below) for the lanes in `mask`: two gathers for four cells.
 template <typename Sample>
 [[gnu::target("avx2"), gnu::always_inline]] inline Corners LoadCorners(__m256i a_addr, __m256i c_addr, __m256i mask) {
   Corners k;
-  if constexpr (std::is_same_v<Sample, float>) {
+  if constexpr (sizeof(Sample) == 1) {
+    // A 32-bit word holds a pair of 8-bit samples and two bytes more, which
+    // must still be the tile's. The word at A ends inside the tile (A is not
+    // on its last row); C is, so C D are the top two bytes of the word at
+    // C - 2, which starts inside the tile (C is a whole row, at least two
+    // samples, into it).
+    const __m128i mask32 =
+        _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(mask, _mm256_setr_epi32(0, 2, 4, 6, 0, 0, 0, 0)));
+    const __m128i zero = _mm_setzero_si128();
+    const __m256i cd_addr = _mm256_sub_epi64(c_addr, _mm256_set1_epi64x(2));
+    const __m128i ab = _mm256_mask_i64gather_epi32(zero, static_cast<const int*>(nullptr), a_addr, mask32, 1);
+    const __m128i cd = _mm256_mask_i64gather_epi32(zero, static_cast<const int*>(nullptr), cd_addr, mask32, 1);
+    const __m128i byte = _mm_set1_epi32(0xFF);
+    k.a = _mm256_cvtepi32_pd(_mm_and_si128(ab, byte));
+    k.b = _mm256_cvtepi32_pd(_mm_and_si128(_mm_srli_epi32(ab, 8), byte));
+    k.c = _mm256_cvtepi32_pd(_mm_and_si128(_mm_srli_epi32(cd, 16), byte));
+    k.d = _mm256_cvtepi32_pd(_mm_srli_epi32(cd, 24));
+  } else if constexpr (std::is_same_v<Sample, float>) {
     const __m256i zero = _mm256_setzero_si256();
     // Each 64-bit lane holds a pair of floats: [A B], [C D].
     const __m256i ab = _mm256_mask_i64gather_epi64(zero, static_cast<const long long*>(nullptr), a_addr, mask, 1);
@@ -126,8 +142,9 @@ template <typename Sample, bool kNormalize, Triangulation kTri>
   const __m128i tile_cols = _mm_set1_epi32(int32_t(v.tile_cols));
   const __m128i tile_width = _mm_set1_epi32(int32_t(v.tile_width));
   const __m256i row_bytes = _mm256_set1_epi64x(int64_t(v.tile_width) * int64_t(sizeof(Sample)));
-  constexpr int kSampleShift = sizeof(Sample) == 2 ? 1 : 2;
-  const __m256d sample_max = _mm256_set1_pd(65535.0);
+  constexpr int kSampleShift = sizeof(Sample) == 1 ? 0 : sizeof(Sample) == 2 ? 1 : 2;
+  // The scalar kernel's kSampleMax: normalize maps u8 and u16 to [0, 1].
+  const __m256d sample_max = _mm256_set1_pd(sizeof(Sample) == 1 ? 255.0 : 65535.0);
   const __m256d scale = _mm256_set1_pd(v.scale), offset = _mm256_set1_pd(v.offset);
   const bool has_nodata = v.nodata == v.nodata;
   const __m256d nodata = _mm256_set1_pd(v.nodata);
@@ -259,7 +276,9 @@ size_t HeightsVector(const GridBatchView& v, const Point2* points, size_t n, dou
                          : ForTriangulation<uint16_t, false>(v, points, n, out, deferred);
     case SampleType::kI16: return ForTriangulation<int16_t, false>(v, points, n, out, deferred);
     case SampleType::kF32: return ForTriangulation<float, false>(v, points, n, out, deferred);
-    case SampleType::kU8: break;
+    case SampleType::kU8:
+      return v.normalize ? ForTriangulation<uint8_t, true>(v, points, n, out, deferred)
+                         : ForTriangulation<uint8_t, false>(v, points, n, out, deferred);
   }
   for (size_t i = 0; i < n; ++i) deferred[i] = uint32_t(i);
   return n;

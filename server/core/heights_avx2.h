@@ -42,8 +42,8 @@ bool VectorBatchKernelActive();
 // compare against the scalar kernel.
 void SetVectorBatchKernel(bool enabled);
 
-// True when the kernel handles this world at all: sample type u16, i16 or f32,
-// and grid sizes that fit its 32-bit lanes.
+// True when the kernel handles this world at all: grid sizes that fit its
+// 32-bit lanes.
 bool VectorKernelSupports(const GridBatchView& v);
 
 // Writes out[i] for every point it answers, and the index of every other point

@@ -12,6 +12,9 @@
 #include <string>
 #include <vector>
 
+#include <sys/mman.h>
+#include <unistd.h>
+
 #include "core/heights_avx2.h"
 #include "core/surface.h"
 #include "unit/random_terrain.h"
@@ -95,7 +98,8 @@ std::vector<WorldCase> AllCases() {
   const struct {
     SampleType type;
     bool normalize;
-  } types[] = {{SampleType::kU16, false}, {SampleType::kU16, true}, {SampleType::kI16, false}, {SampleType::kF32, false}};
+  } types[] = {{SampleType::kU8, false},  {SampleType::kU8, true},  {SampleType::kU16, false},
+               {SampleType::kU16, true}, {SampleType::kI16, false}, {SampleType::kF32, false}};
   const TileLayout layouts[] = {Layout(4, 3, 17, 9), Layout(3, 2, 13, 11), Layout(1, 1, 41, 30)};
   for (const auto& t : types) {
     for (Triangulation tri : {Triangulation::kBC, Triangulation::kAD, Triangulation::kAlternating}) {
@@ -183,6 +187,58 @@ TEST(SurfaceVector, TheVectorKernelAnswersInteriorPointsAndDefersTheRest) {
     // NaN, infinity and far out of bounds (the last points but one) are never the vector kernel's.
     const size_t last = w.points.size() - 1;
     EXPECT_TRUE(is_deferred[last - 3] && is_deferred[last - 2] && is_deferred[last - 1]);
+  }
+}
+
+// 8-bit corners are read as 32-bit words that end at the pair wanted. A tile
+// whose bytes fill one page between two pages that cannot be read: a word
+// read before its first byte or after its last would fault. Every cell is
+// asked, the first and the last included, on both triangulation diagonals.
+TEST(SurfaceVector, EightBitTileIsNeverReadOutsideItsBytes) {
+  if (!detail::VectorBatchKernelActive()) GTEST_SKIP() << "this CPU has no AVX2";
+  const size_t page = size_t(sysconf(_SC_PAGESIZE));
+  const int side = 64;  // 64 x 64 bytes: one 4 KiB page
+  ASSERT_EQ(page, size_t(side * side));
+  char* pages = static_cast<char*>(mmap(nullptr, 3 * page, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0));
+  ASSERT_NE(pages, MAP_FAILED);
+  std::shared_ptr<void> owner(pages, [page](void* p) { munmap(p, 3 * page); });
+  unsigned char* samples = reinterpret_cast<unsigned char*>(pages + page);
+  std::mt19937_64 rng(5);
+  for (size_t i = 0; i < page; ++i) samples[i] = static_cast<unsigned char>(rng());
+  ASSERT_EQ(mprotect(pages, page, PROT_NONE), 0);
+  ASSERT_EQ(mprotect(pages + 2 * page, page, PROT_NONE), 0);
+
+  for (Triangulation tri : {Triangulation::kBC, Triangulation::kAD}) {
+    SurfaceSpec spec;
+    spec.layout = Layout(1, 1, side, side);
+    spec.triangulation = tri;
+    spec.frame = {0.0, 0.0, 1.0, 1.0};  // sample (row, col) at x = col, z = -row
+    std::vector<std::optional<Tile>> tiles;
+    tiles.emplace_back(Tile(SampleType::kU8, side, side, owner, samples, "guarded"));
+    Result<Surface> made = Surface::Create(spec, std::move(tiles));
+    ASSERT_TRUE(made.ok()) << made.status().message();
+    const Surface& surface = made.value();
+    std::vector<Point2> points;
+    for (int row = 0; row + 1 < side; ++row) {
+      for (int col = 0; col + 1 < side; ++col) {
+        points.push_back({col + 0.3, -(row + 0.6)});
+        points.push_back({col + 0.7, -(row + 0.2)});
+      }
+    }
+    std::vector<double> out(points.size());
+    surface.Heights(points, out);  // a stray read would end the test here
+    for (size_t i = 0; i < points.size(); ++i) {
+      const HeightQuery single = surface.Height(points[i].x, points[i].z);
+      ASSERT_TRUE(SameAnswer(out[i], single.height)) << "point " << i;
+    }
+    // And the vector kernel answered them itself, all but the tail that
+    // does not fill a vector of four.
+    std::vector<const void*> tile_data = {samples};
+    const detail::GridBatchView v{0.0, 0.0, 1.0, 1.0, double(side - 1), double(side - 1), side - 2, side - 2,
+                                  side - 1, side - 1, -1, -1, 1, 1, side, tile_data.data(), 1.0, 0.0,
+                                  std::nan(""), SampleType::kU8, true, tri, false};
+    std::vector<uint32_t> deferred(points.size());
+    EXPECT_EQ(detail::HeightsVector(v, points.data(), points.size(), out.data(), deferred.data()), points.size() % 4);
   }
 }
 
