@@ -162,7 +162,8 @@ constexpr size_t kMaxNumberChars = 24;
 // Writes `value` or null at `out`, which has room for kMaxNumberChars; returns the end.
 char* WriteJsonNumberOrNull(char* out, double value) {
   if (!std::isfinite(value)) return static_cast<char*>(std::memcpy(out, "null", 4)) + 4;
-  return std::to_chars(out, out + kMaxNumberChars, value).ptr;
+  const auto [end, error] = std::to_chars(out, out + kMaxNumberChars, value);
+  return error == std::errc() ? end : out;  // (never short of room: 24 is the longest)
 }
 
 }  // namespace

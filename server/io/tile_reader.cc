@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <new>
 #include <vector>
 
@@ -179,23 +180,58 @@ Status RawDimensions(const std::string& path, const RawFormat& format, std::uint
   return Status::Ok();
 }
 
+// OIIO's image readers by file extension ("tif" -> "tiff"), from its
+// extension_list attribute ("tiff:tif,tiff,...;png:png;..."). Left out: the
+// camera-photograph reader (LibRaw demosaics sensor data and, given a damaged
+// file, allocated gigabytes), the video reader and OIIO's test reader
+// ("null" opens anything as zeros); none of them reads a heightmap.
+const std::map<std::string, std::string>& ImageReadersByExtension() {
+  static const std::map<std::string, std::string> readers = [] {
+    std::map<std::string, std::string> by_extension;
+    std::string list;
+    OIIO::getattribute("extension_list", list);
+    size_t begin = 0;
+    while (begin < list.size()) {
+      size_t end = list.find(';', begin);
+      if (end == std::string::npos) end = list.size();
+      const std::string entry = list.substr(begin, end - begin);
+      begin = end + 1;
+      const size_t colon = entry.find(':');
+      if (colon == std::string::npos) continue;
+      const std::string format = entry.substr(0, colon);
+      if (format == "raw" || format == "ffmpeg" || format == "null" || format == "term") continue;
+      size_t e = colon + 1;
+      while (e < entry.size()) {
+        size_t comma = entry.find(',', e);
+        if (comma == std::string::npos) comma = entry.size();
+        if (comma > e) by_extension.emplace(entry.substr(e, comma - e), format);
+        e = comma + 1;
+      }
+    }
+    return by_extension;
+  }();
+  return readers;
+}
+
 // Opens an image for its heights and checks it has pixels to read.
 //
-// The decoder is the one the extension names, with no fallback: given a file
-// its own decoder refuses, OIIO's open() tries every other format, and a
+// The reader is the one the extension names, with no fallback: given a file
+// its own reader refuses, OIIO's open() tries every other format, and a
 // damaged .png then decoded as a 17480 x 18701 camera RAW that asked LibRaw
 // for 2.6 GB (found by fuzz_png_tile). A misnamed file is an error to fix,
-// not a guess.
+// not a guess. The reader is created by its format name: given anything
+// else, create() takes it for a file name and tries every format on it.
 //
 // Keeps RGBA values as stored: by default OIIO premultiplies colour by alpha,
 // which would change the height channel of an image with alpha.
 Status OpenHeightImage(const std::string& path, std::unique_ptr<OIIO::ImageInput>* out) {
   std::string ext = fs::path(path).extension().string();
-  // create() given a bare extension picks that plugin alone; its table is lower case.
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return char(std::tolower(ch)); });
-  auto in = ext.size() > 1 ? OIIO::ImageInput::create(ext.substr(1)) : nullptr;
+  const auto& readers = ImageReadersByExtension();
+  const auto reader = ext.size() > 1 ? readers.find(ext.substr(1)) : readers.end();
+  auto in = reader != readers.end() ? OIIO::ImageInput::create(reader->second) : nullptr;
   if (!in) {
-    OIIO::geterror();  // clear create()'s message; ours names the file
+    OIIO::geterror();  // clear create()'s message, if any; ours names the file
     return InvalidArgument(path + ": no image reader for " +
                            (ext.size() > 1 ? "'" + ext + "' files" : "a file without an extension") +
                            "; images are chosen by extension (.png, .tif, .exr, ...), RAW files are "

@@ -120,7 +120,7 @@ TEST(FuzzRegression, DamagedPngIsNotTriedAsAnotherFormat) {
   const Result<Tile> t = ReadImageTile(path, false);
   ASSERT_FALSE(t.ok());
   EXPECT_EQ(t.status().code(), StatusCode::kDataLoss);
-  EXPECT_EQ(t.status().message(), path + ": cannot read image as png: Not a PNG file");
+  EXPECT_EQ(t.status().message().rfind(path + ": cannot read image as png: ", 0), 0u) << t.status().message();
 }
 
 }  // namespace

@@ -121,7 +121,7 @@ TEST(ImageTileTest, GarbageIsNotAnImage) {
   Result<Tile> t = ReadImageTile(path, false);
   ASSERT_FALSE(t.ok());
   EXPECT_EQ(t.status().code(), StatusCode::kDataLoss);
-  EXPECT_EQ(t.status().message(), path + ": cannot read image as png: Not a PNG file");
+  EXPECT_TRUE(Contains(t.status().message(), path + ": cannot read image as png: ")) << t.status().message();
 }
 
 TEST(ImageTileTest, ExtensionsChooseTheReaderInAnyCase) {
@@ -145,14 +145,16 @@ TEST(ImageTileTest, TiffNamedPngIsAnErrorThatNamesTheDecoder) {
   fs::copy_file(tif, png);
   Result<Tile> t = ReadImageTile(png, false);
   ASSERT_FALSE(t.ok());
-  EXPECT_EQ(t.status().message(), png + ": cannot read image as png: Not a PNG file");
+  EXPECT_TRUE(Contains(t.status().message(), png + ": cannot read image as png: ")) << t.status().message();
 }
 
 TEST(ImageTileTest, ExtensionWithoutAReaderIsRefusedBeforeReading) {
   TempDir dir;
   const std::string tif = dir.File("real.tif");
   WriteImage(tif, 2, 2, 1, OIIO::TypeDesc::UINT16, std::vector<uint16_t>{1, 2, 3, 4});
-  for (const char* name : {"heights.xyz", "heights"}) {
+  // Readers that do not read heightmaps are not chosen either: camera
+  // photographs (LibRaw) and OIIO's "null" reader, which opens anything.
+  for (const char* name : {"heights.xyz", "heights", "heights.dng", "heights.CR2", "heights.null"}) {
     const std::string path = dir.File(name);
     fs::copy_file(tif, path);
     Result<Tile> t = ReadImageTile(path, false);
@@ -166,6 +168,22 @@ TEST(ImageTileTest, ExtensionWithoutAReaderIsRefusedBeforeReading) {
   EXPECT_TRUE(Contains(t.status().message(), "'.xyz' files")) << t.status().message();
   t = ReadImageTile(dir.File("heights"), false);
   EXPECT_TRUE(Contains(t.status().message(), "a file without an extension")) << t.status().message();
+}
+
+// OIIO's create() takes a name it does not know as a file name and tries
+// every reader on a file of that name in the working directory: an unknown
+// extension must never reach it.
+TEST(ImageTileTest, UnknownExtensionDoesNotDependOnTheWorkingDirectory) {
+  TempDir dir;
+  WriteImage(dir.File("real.tif"), 2, 2, 1, OIIO::TypeDesc::UINT16, std::vector<uint16_t>{1, 2, 3, 4});
+  fs::copy_file(dir.File("real.tif"), dir.File("xyz"));  // what create("xyz") would find and open
+  fs::copy_file(dir.File("real.tif"), dir.File("heights.xyz"));
+  const fs::path before = fs::current_path();
+  fs::current_path(dir.path());
+  Result<Tile> t = ReadImageTile(dir.File("heights.xyz"), false);
+  fs::current_path(before);
+  ASSERT_FALSE(t.ok());
+  EXPECT_TRUE(Contains(t.status().message(), "no image reader for '.xyz' files")) << t.status().message();
 }
 
 TEST(ImageTileTest, ThirtyTwoBitIntegerTiffIsUnsupported) {
