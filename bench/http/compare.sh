@@ -9,7 +9,8 @@
 #   bench/http/compare.sh /tmp/old/build/bin/terrain-server build/bin/terrain-server
 #
 # Environment (defaults): ROUNDS=4 DURATION=4 (s a run) SIZES="1000 100000 1000000"
-# FORMATS="json binary" BATCH_LOAD=build/bin/batch-load. Both servers serve data/
+# FORMATS="json binary" CONNECTIONS (default 4 up to 1000 points, else 2; 1 for one
+# client's latency) BATCH_LOAD=build/bin/batch-load. Both servers serve data/
 # (terrain "demo") on 127.0.0.1, free ports, no access log.
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
@@ -41,6 +42,7 @@ echo "A = $A (port $PORT_A), B = $B (port $PORT_B); $(nproc) cores; $(uptime | s
 
 run() {  # run SERVER PORT FORMAT N ROUND
   local c=2; [ "$4" -le 1000 ] && c=4
+  c=${CONNECTIONS:-$c}
   "$LOAD" --port "$2" --format "$3" --points "$4" --connections "$c" --duration "$DURATION" \
     --seed "$5" --bounds "$BOUNDS" --label "$1:$3:$4:$5" | tee -a "$OUT/results.txt" >/dev/null
 }

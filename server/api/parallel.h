@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -49,6 +50,32 @@ void ParallelFor(size_t n, Fn&& fn) {
   for (const Worker& w : workers) {
     for (size_t k = 0; w.failed && k < w.failures; ++k) TileFailureScope::Record(w.first);
   }
+}
+
+// The number of parts ParallelParts would run `n` items in: 1 below
+// `min_items` or on one core, else one a core (at most kMaxWorkers).
+inline unsigned PartsFor(size_t n, size_t min_items) {
+  const unsigned cores = std::max(1u, std::min(std::thread::hardware_concurrency(), kMaxWorkers));
+  return n < min_items ? 1u : cores;
+}
+
+// Runs fn(part) for every part in [0, parts): part 0 on the calling thread,
+// each other on a thread of its own; returns when all are done. For work the
+// caller has cut into parts that write apart (no lazy tiles are read: tile
+// failures are not passed on, as ParallelFor does).
+template <typename Fn>
+void ParallelParts(unsigned parts, Fn&& fn) {
+  std::vector<std::thread> threads;
+  threads.reserve(parts > 0 ? parts - 1 : 0);
+  for (unsigned part = 1; part < parts; ++part) {
+    try {
+      threads.emplace_back([&fn, part] { fn(part); });
+    } catch (const std::system_error&) {
+      fn(part);  // no thread to be had: this part runs here, and the answer is the same
+    }
+  }
+  if (parts > 0) fn(0u);
+  for (std::thread& t : threads) t.join();
 }
 
 }  // namespace terrain::api

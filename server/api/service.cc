@@ -5,12 +5,16 @@
 #include <cmath>
 #include <cstring>
 #include <exception>
+#include <span>
+#include <string>
+#include <vector>
 #include <nlohmann/json.hpp>
 
 #include "api/compat_handlers.h"
 #include "api/geometry_handlers.h"
 #include "api/json_number.h"
 #include "api/openapi.h"
+#include "api/parallel.h"
 #include "api/points_parser.h"
 #include "api/preview_handlers.h"
 #include "api/static_files.h"
@@ -575,6 +579,45 @@ ApiResponse Service::HandleHeight(const Entry& entry, const ApiRequest& request)
   return JsonResponse(std::move(body), 1);
 }
 
+namespace {
+
+// From this many heights a JSON answer is written in one part a core:
+// printing a 17-digit height costs more than computing it (docs/performance.md),
+// and below this a thread costs more than it saves.
+constexpr size_t kParallelFormatMinHeights = 32768;
+
+// Appends the heights, comma-separated, as AppendJsonNumbersOrNull does;
+// large answers of a batch that has the server to itself are written in
+// parts on all cores and joined in order. (Measured with bench/http/compare.sh:
+// 1.12-1.15x the points/s of one client at 100k-1M points, but 0.92-0.96x
+// for two clients at once when every batch was split.)
+void AppendHeights(std::string& body, std::span<const double> heights, bool alone) {
+  const unsigned parts = alone ? PartsFor(heights.size(), kParallelFormatMinHeights) : 1;
+  if (parts == 1) {
+    AppendJsonNumbersOrNull(body, heights);
+    return;
+  }
+  const size_t per = (heights.size() + parts - 1) / parts;
+  std::vector<std::string> rest(parts - 1);  // parts 1.. apart, then appended
+  ParallelParts(parts, [&](unsigned part) {
+    const size_t begin = std::min(heights.size(), size_t(part) * per);
+    const std::span<const double> range = heights.subspan(begin, std::min(per, heights.size() - begin));
+    if (part == 0) {
+      AppendJsonNumbersOrNull(body, range);
+    } else {
+      rest[part - 1].reserve(range.size() * 25);
+      AppendJsonNumbersOrNull(rest[part - 1], range);
+    }
+  });
+  for (const std::string& text : rest) {
+    if (text.empty()) continue;
+    body += ',';
+    body += text;
+  }
+}
+
+}  // namespace
+
 ApiResponse Service::HandleHeights(const Entry& entry, const ApiRequest& request) {
   const std::string_view media = MediaType(request.content_type);
   const bool binary = EqualsIgnoreCase(media, "application/octet-stream");
@@ -584,6 +627,11 @@ ApiResponse Service::HandleHeights(const Entry& entry, const ApiRequest& request
                               JsonQuote(request.content_type) + " (with curl, add -H 'Content-Type: application/json')"});
   }
   const Surface& surface = entry.terrain->surface;
+  struct InFlight {
+    std::atomic<int>& count;
+    explicit InFlight(std::atomic<int>& c) : count(c) { count.fetch_add(1, std::memory_order_relaxed); }
+    ~InFlight() { count.fetch_sub(1, std::memory_order_relaxed); }
+  } in_flight{batches_in_flight_};
   Scratch& scratch = tls_scratch;
   struct TrimOnExit {
     Scratch& s;
@@ -638,7 +686,7 @@ ApiResponse Service::HandleHeights(const Entry& entry, const ApiRequest& request
   // 24 characters is the longest shortest-round-trip double, plus a comma.
   body.reserve(n * 25 + 16);
   body += "{\"heights\":[";
-  AppendJsonNumbersOrNull(body, scratch.heights);
+  AppendHeights(body, scratch.heights, batches_in_flight_.load(std::memory_order_relaxed) == 1);
   body += "]}";
   return JsonResponse(std::move(body), n);
 }

@@ -107,6 +107,9 @@ class Service {
   TerrainLoader loader_;  // guarded by reload_mutex_
   Metrics metrics_;
   std::function<std::string()> transport_metrics_;
+  // Batch height requests being handled now: a large JSON answer is written
+  // on every core only while it is the only one (else the cores are busy).
+  std::atomic<int> batches_in_flight_{0};
 };
 
 }  // namespace terrain::api

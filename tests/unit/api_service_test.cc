@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <random>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -139,6 +141,57 @@ TEST_F(ServiceTest, BatchJsonAnswersNullForPointsWithoutHeight) {
   ASSERT_EQ(r.status, 200) << r.body;
   EXPECT_EQ(r.body, R"({"heights":[10,null,null,40]})");
   EXPECT_EQ(r.points, 4u);
+}
+
+// Answers of 32768 heights and more are written in one part a core and
+// joined: every size around the part edges, with points without a height
+// (null) among them, must read back as the core's heights in order.
+TEST(ServiceLargeBatch, JsonAnswerInPartsIsTheCoresHeightsInOrder) {
+  ServiceConfig config;
+  config.max_points = 200000;
+  const std::shared_ptr<const Terrain> terrain = SmallTerrain("small");
+  Service service({terrain}, config);
+  const Surface& surface = terrain->surface;
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> coord(-10.5, 10.5);  // a little out of bounds too
+  for (size_t n : {size_t(32767), size_t(32768), size_t(32769), size_t(100003)}) {
+    std::vector<Point2> points(n);
+    std::string body = "{\"points\":[";
+    for (size_t i = 0; i < n; ++i) {
+      points[i] = {coord(rng), coord(rng)};
+      if (i) body += ',';
+      // The text sent is what is asked: the point is what its text parses to.
+      const std::string x = std::to_string(points[i].x), z = std::to_string(points[i].z);
+      body += '[';
+      body += x;
+      body += ',';
+      body += z;
+      body += ']';
+      points[i] = {std::stod(x), std::stod(z)};
+    }
+    body += "]}";
+    ApiRequest request;
+    request.method = "POST";
+    request.path = "/v1/terrains/small/heights";
+    request.content_type = "application/json";
+    request.body = body;
+    const ApiResponse r = service.Handle(request);
+    ASSERT_EQ(r.status, 200) << r.body.substr(0, 200);
+    const nlohmann::json answer = nlohmann::json::parse(r.body);
+    const auto& heights = answer.at("heights");
+    ASSERT_EQ(heights.size(), n);
+    size_t nulls = 0;
+    for (size_t i = 0; i < n; ++i) {
+      const HeightQuery q = surface.Height(points[i].x, points[i].z);
+      if (q.status != QueryStatus::kOk) {
+        ASSERT_TRUE(heights[i].is_null()) << n << " points, point " << i;
+        ++nulls;
+      } else {
+        ASSERT_EQ(heights[i].get<double>(), q.height) << n << " points, point " << i;
+      }
+    }
+    EXPECT_GT(nulls, 0u);
+  }
 }
 
 TEST_F(ServiceTest, BatchLimitsAndMediaTypes) {
