@@ -22,6 +22,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <map>
+#include <memory>
 #include <utility>
 #include <random>
 #include <string>
@@ -79,16 +80,22 @@ const std::string& Body(size_t n, bool binary) {
   return body;
 }
 
-Service& DemoService() {
-  static Service* service = [] {
-    auto terrains = terrain::LoadTerrains(TERRAIN_SOURCE_DIR "/data/demo/terrain.json");
-    if (!terrains.ok()) {
-      std::fprintf(stderr, "api_bench: cannot load the demo terrain: %s\n", terrains.status().message().c_str());
+// The demo terrain, loaded once for every benchmark.
+const std::vector<std::shared_ptr<const terrain::Terrain>>& DemoTerrains() {
+  static const auto terrains = [] {
+    auto loaded = terrain::LoadTerrains(TERRAIN_SOURCE_DIR "/data/demo/terrain.json");
+    if (!loaded.ok()) {
+      std::fprintf(stderr, "api_bench: cannot load the demo terrain: %s\n", loaded.status().message().c_str());
       std::exit(1);
     }
-    return new Service(std::move(terrains).value(), {});
+    return std::move(loaded).value();
   }();
-  return *service;
+  return terrains;
+}
+
+Service& DemoService() {
+  static Service service(DemoTerrains(), {});
+  return service;
 }
 
 void HandleBatch(benchmark::State& state, bool binary) {
@@ -139,12 +146,7 @@ void BM_ParsePointsJson(benchmark::State& state) {
 std::vector<double> DemoHeights(size_t n) {
   const std::vector<Point2> points = RandomPoints(n);
   std::vector<double> heights(n);
-  const auto loaded = terrain::LoadTerrains(TERRAIN_SOURCE_DIR "/data/demo/terrain.json");
-  if (!loaded.ok()) {
-    std::fprintf(stderr, "api_bench: cannot load the demo terrain: %s\n", loaded.status().message().c_str());
-    std::exit(1);
-  }
-  loaded.value()[0]->surface.Heights(points, heights);
+  DemoTerrains()[0]->surface.Heights(points, heights);
   return heights;
 }
 

@@ -124,8 +124,8 @@ size_t ParseJsonNumberPrefix(std::string_view s, double* out) {
   if (digits <= 19 && mantissa < (uint64_t(1) << 53) && exponent >= -22 && exponent <= 22) {
     double v = double(mantissa);
     v = exponent >= 0 ? v * kExactPowersOfTen[exponent] : v / kExactPowersOfTen[-exponent];
-    // The sign as a bit, not a branch: coordinates' signs are random, and a
-    // mispredicted branch here cost about a quarter of the parse.
+    // The sign as a bit, not a branch: coordinates' signs are random, so a
+    // branch here would be mispredicted half the time.
     *out = std::bit_cast<double>(std::bit_cast<uint64_t>(v) | (uint64_t(negative) << 63));
   } else {
     // The value lies in [10^(order-1), 10^order) with order = integer digits

@@ -21,9 +21,12 @@ namespace terrain::api {
 constexpr size_t kParallelMinItems = 2048;
 constexpr unsigned kMaxWorkers = 16;
 
+// The cores one request's work may use: at least 1, at most kMaxWorkers.
+inline unsigned WorkerCores() { return std::max(1u, std::min(std::thread::hardware_concurrency(), kMaxWorkers)); }
+
 template <typename Fn>
 void ParallelFor(size_t n, Fn&& fn) {
-  const unsigned cores = std::max(1u, std::min(std::thread::hardware_concurrency(), kMaxWorkers));
+  const unsigned cores = WorkerCores();
   if (n < kParallelMinItems || cores == 1) {
     for (size_t i = 0; i < n; ++i) fn(i);
     return;
@@ -54,10 +57,7 @@ void ParallelFor(size_t n, Fn&& fn) {
 
 // The number of parts ParallelParts would run `n` items in: 1 below
 // `min_items` or on one core, else one a core (at most kMaxWorkers).
-inline unsigned PartsFor(size_t n, size_t min_items) {
-  const unsigned cores = std::max(1u, std::min(std::thread::hardware_concurrency(), kMaxWorkers));
-  return n < min_items ? 1u : cores;
-}
+inline unsigned PartsFor(size_t n, size_t min_items) { return n < min_items ? 1u : WorkerCores(); }
 
 // Runs fn(part) for every part in [0, parts): part 0 on the calling thread,
 // each other on a thread of its own; returns when all are done. For work the

@@ -13,7 +13,6 @@
 namespace terrain::api {
 namespace {
 
-
 // A one-pass scanner over the exact shapes this route takes. Every method
 // returns false after recording the first error.
 class Scanner {
