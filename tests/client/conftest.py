@@ -7,12 +7,16 @@ from __future__ import annotations
 
 import os
 import subprocess
+import sys
 from pathlib import Path
 
 import pytest
-import requests
 
 ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "tests" / "http"))
+
+from terrain_testlib import KeepAliveSession  # noqa: E402
+
 SERVER = os.environ.get("TERRAIN_SERVER", str(ROOT / "build" / "bin" / "terrain-server"))
 CLIENT = os.environ.get("TERRAIN_CLIENT", str(ROOT / "build" / "bin" / "terrain-client"))
 DATA = ROOT / "data"
@@ -27,7 +31,7 @@ class Server:
             self.proc.kill()
             raise RuntimeError(f"terrain-server did not start: {line!r} {self.proc.stderr.read()[:2000]}")
         self.url = line.split("listening on ", 1)[1]
-        self.session = requests.Session()
+        self.session = KeepAliveSession()
 
     def get(self, path, **kw):
         return self.session.get(self.url + path, timeout=(5, 60), **kw)

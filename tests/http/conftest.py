@@ -11,7 +11,6 @@ import sys
 from pathlib import Path
 
 import pytest
-import requests
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
@@ -23,12 +22,12 @@ LIMIT_BODY_MB = 1
 
 
 class Api:
-    """A server plus a requests.Session with bounded timeouts."""
+    """A server plus a KeepAliveSession with bounded timeouts."""
 
     def __init__(self, server: tl.Server):
         self.server = server
         self.url = server.url
-        self.session = requests.Session()
+        self.session = tl.KeepAliveSession()
 
     def get(self, path, **kw):
         kw.setdefault("timeout", (5, 30))

@@ -19,6 +19,8 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import requests
+
 REPO = Path(__file__).resolve().parents[2]
 
 # Cells: a point within this many cells outside the boundary counts as on it
@@ -352,6 +354,35 @@ def unpack_heights(body: bytes):
 
 # --------------------------------------------------------------------------
 # The server process
+
+# The server closes a keep-alive connection after 5 s idle (http_server.h keep_alive_timeout_s),
+# and a session-wide fixture can sit idle that long while other tests run.
+MAX_IDLE_REUSE_S = 2.0
+
+
+class KeepAliveSession(requests.Session):
+    """A requests.Session that opens a new connection instead of reusing one idle for longer
+    than MAX_IDLE_REUSE_S.
+
+    A request sent on a keep-alive connection just as the server closes it for idleness meets a
+    closed socket ("Remote end closed connection without response"). Every HTTP client has this
+    race with every server's idle timeout; our Python client re-sends in that case, requests
+    does not (its default is no retries). Retrying would also hide a server that drops a request,
+    so these tests avoid the race instead of retrying.
+    """
+
+    def __init__(self) -> None:
+        super().__init__()
+        self._last_used = time.monotonic()
+
+    def request(self, *args, **kwargs):
+        if time.monotonic() - self._last_used > MAX_IDLE_REUSE_S:
+            self.close()  # drops the pooled connections; the session stays usable
+        try:
+            return super().request(*args, **kwargs)
+        finally:
+            self._last_used = time.monotonic()
+
 
 
 class ServerStartError(RuntimeError):

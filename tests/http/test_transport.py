@@ -50,6 +50,23 @@ def test_keep_alive_session_is_fast(api, terrains):
     assert elapsed < 15, f"1000 keep-alive requests took {elapsed:.1f}s"
 
 
+def test_keep_alive_session_reconnects_only_after_idle(main_server, monkeypatch):
+    """The fixtures' KeepAliveSession reuses a busy connection and replaces an idle one, so a
+    session-wide fixture never sends on a connection the server is closing for idleness."""
+    monkeypatch.setattr(tl, "MAX_IDLE_REUSE_S", 0.3)
+
+    def accepted(session):
+        text = session.get(main_server.url + "/metrics", timeout=(5, 10)).text
+        return int(next(line.split()[-1] for line in text.splitlines()
+                        if line.startswith("terrain_connections_accepted_total ")))
+
+    with tl.KeepAliveSession() as s:
+        first = accepted(s)
+        assert accepted(s) == first  # reused
+        time.sleep(0.5)
+        assert accepted(s) == first + 1  # idle past the limit: a new connection
+
+
 def test_concurrent_clients(api, terrains):
     threads, per_thread = 8, 200
     errors = []
