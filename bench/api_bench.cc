@@ -125,13 +125,15 @@ void HandleBatch(benchmark::State& state, bool binary) {
 void BM_HandleJson(benchmark::State& state) { HandleBatch(state, false); }
 void BM_HandleBinary(benchmark::State& state) { HandleBatch(state, true); }
 
-// The parser alone, on the same JSON bodies.
+// The parser alone, on the same JSON bodies, in range(1) parts (1: on the
+// calling thread; the server uses one a core for a lone body from 256 KiB).
 void BM_ParsePointsJson(benchmark::State& state) {
   const size_t n = size_t(state.range(0));
+  const unsigned parts = unsigned(state.range(1));
   const std::string& body = Body(n, false);
   std::vector<Point2> out;
   for (auto _ : state) {
-    auto error = terrain::api::ParsePointsJson(body, n, out, nullptr);
+    auto error = terrain::api::ParsePointsJson(body, n, out, nullptr, parts);
     if (error) {
       state.SkipWithError(error->message.c_str());
       return;
@@ -214,7 +216,10 @@ BENCHMARK(BM_FormatHeightsFmt)->Arg(100000)->UseRealTime();
 BENCHMARK(BM_FormatHeightsToChars)->Arg(100000)->UseRealTime();
 BENCHMARK(BM_HandleJson)->Arg(1000)->Arg(100000)->Arg(1000000)->UseRealTime();
 BENCHMARK(BM_HandleBinary)->Arg(1000)->Arg(100000)->Arg(1000000)->UseRealTime();
-BENCHMARK(BM_ParsePointsJson)->Arg(1000)->Arg(100000)->Arg(1000000)->UseRealTime();
+BENCHMARK(BM_ParsePointsJson)
+    ->ArgsProduct({{1000, 10000, 100000, 1000000}, {1}})
+    ->ArgsProduct({{1000, 10000, 100000, 1000000}, {2}})
+    ->UseRealTime();
 
 }  // namespace
 

@@ -40,9 +40,10 @@ for step in "${steps[@]}"; do
       ;;
     tsan)
       cmake --preset tsan >/dev/null
-      cmake --build build-tsan -j "$jobs" --target terrain-server surface_batch_test api_connection_guard_test
+      cmake --build build-tsan -j "$jobs" --target terrain-server surface_batch_test api_connection_guard_test \
+        api_points_parser_test api_service_test
       ctest --test-dir build-tsan --output-on-failure -j "$jobs" --timeout 600 \
-        -R "${SANITIZE_TSAN_TESTS:-^SurfaceBatch\.|^ConnectionGuard\.|^http_}"
+        -R "${SANITIZE_TSAN_TESTS:-^SurfaceBatch\.|^ConnectionGuard\.|^PointsJsonInParts\.|^ServiceLargeBatch\.|^http_}"
       ;;
     *) echo "unknown step '$step' (asan or tsan)" >&2; exit 2 ;;
   esac

@@ -2,6 +2,8 @@
 // tested without sockets and no HTTP library type leaves http_server.cc.
 #pragma once
 
+#include <atomic>
+#include <cstdint>
 #include <map>
 #include <string>
 #include <string_view>
@@ -20,6 +22,9 @@ struct ApiRequest {
   std::string_view body;
   std::string_view authorization;  // the Authorization header, "" when absent
   bool from_loopback = true;       // the peer is 127.0.0.0/8 or ::1
+  // The transport's live count of requests in progress, this one included
+  // (null: unknown). A large batch spreads over the cores only when it is 1.
+  const std::atomic<int64_t>* requests_in_progress = nullptr;
 };
 
 struct ApiResponse {

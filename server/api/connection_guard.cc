@@ -22,6 +22,7 @@ struct ConnectionGuard::Connection {
   int64_t idle_allowance = 0;  // ns from an answer written to the next request's headers
   bool waiting = true;  // in the waiting room; guarded by mutex_
   bool close_after_answer = false;  // only its worker touches it
+  bool in_request = false;          // counted in requests_in_progress; only its worker touches it
   int64_t body_started_at = 0;      // only its worker touches it
   // What the connection is doing, and when that must be done (0: no
   // deadline, while a request is handled and its answer written; those are
@@ -202,6 +203,9 @@ void ConnectionGuard::WorkerLoop() {
 }
 
 void ConnectionGuard::Finish(Connection* c) {
+  // httplib logs (OnResponseWritten) every answer it tries to write, even to
+  // a client gone away; this covers a connection that ends without one.
+  if (c->in_request) counters_->requests_in_progress.fetch_sub(1, std::memory_order_relaxed);
   {
     std::lock_guard lock(mutex_);
     connections_.erase(c);
@@ -243,13 +247,20 @@ std::string ConnectionGuard::RenderMetrics(const Counters& c) {
          "terrain_connections_closed_total{reason=\"silent\"} " + n(c.closed_silent) + "\n"
          "terrain_connections_closed_total{reason=\"slow_headers\"} " + n(c.closed_slow_headers) + "\n"
          "terrain_connections_closed_total{reason=\"slow_body\"} " + n(c.closed_slow_body) + "\n"
-         "terrain_connections_closed_total{reason=\"stop\"} " + n(c.closed_at_stop) + "\n";
+         "terrain_connections_closed_total{reason=\"stop\"} " + n(c.closed_at_stop) + "\n"
+         "# HELP terrain_requests_in_progress Requests between their headers and their answer written.\n"
+         "# TYPE terrain_requests_in_progress gauge\n"
+         "terrain_requests_in_progress " + std::to_string(c.requests_in_progress.load(std::memory_order_relaxed)) + "\n";
 }
 
 void ConnectionGuard::OnRequestHeaders() {
   if (Connection* c = current_) {
     c->phase.store(Phase::kHandling, std::memory_order_relaxed);
     c->deadline.store(0, std::memory_order_relaxed);
+    if (!c->in_request && c->guard != nullptr) {
+      c->in_request = true;
+      c->guard->counters_->requests_in_progress.fetch_add(1, std::memory_order_relaxed);
+    }
   }
 }
 
@@ -275,7 +286,12 @@ void ConnectionGuard::CloseAfterAnswer() {
 
 void ConnectionGuard::OnResponseWritten() {
   Connection* c = current_;
-  if (c == nullptr || c->socket < 0) return;
+  if (c == nullptr) return;
+  if (c->in_request) {
+    c->in_request = false;
+    c->guard->counters_->requests_in_progress.fetch_sub(1, std::memory_order_relaxed);
+  }
+  if (c->socket < 0) return;
   if (c->close_after_answer) {
     // Drop what the client has sent beyond the bad request, so closing does
     // not reset the connection before it has read the answer; the answer

@@ -60,6 +60,9 @@ class ConnectionGuard {
     std::atomic<uint64_t> closed_slow_headers{0};  // past the headers deadline
     std::atomic<uint64_t> closed_slow_body{0};     // body slower than min_body_rate
     std::atomic<uint64_t> closed_at_stop{0};       // waiting or idle when the server stopped
+    // Requests from headers parsed to answer written (or their connection's
+    // end): how busy the server is, for work that may spread over the cores.
+    std::atomic<int64_t> requests_in_progress{0};
   };
 
   explicit ConnectionGuard(Limits limits, std::shared_ptr<Counters> counters = nullptr);

@@ -186,6 +186,7 @@ class HttpServer::Impl {
     }
     const std::string& peer = req.remote_addr;
     api_req.from_loopback = peer.starts_with("127.") || peer == "::1" || peer.starts_with("::ffff:127.");
+    api_req.requests_in_progress = &connection_counters_->requests_in_progress;
     ApiResponse api = service_.Handle(api_req);
     res.status = api.status;
     if (!api.allow.empty()) res.set_header("Allow", api.allow);

@@ -5,10 +5,13 @@
 #include <cctype>
 #include <cstdint>
 #include <cstring>
+#include <latch>
 #include <limits>
+#include <new>
 #include <string>
 
 #include "api/json_number.h"
+#include "api/parallel.h"
 
 namespace terrain::api {
 namespace {
@@ -17,8 +20,45 @@ namespace {
 // returns false after recording the first error.
 class Scanner {
  public:
+  // A range of the points array parsed on a thread of its own (ParsePointsJson).
+  struct Part {
+    size_t begin = 0;  // a pair's '[' after a ','
+    size_t end = 0;    // where the next part begins, or the array's ']' (the last part)
+    bool ok = false;   // whole [x, z] pairs from begin to end
+    std::vector<Point2> points;
+  };
+
   Scanner(std::string_view text, size_t max_points, std::vector<Point2>& out)
       : s_(text), max_points_(max_points), out_(out) {}
+
+  // The parts Run() takes in when it reaches the first one's begin, once
+  // `done` is released; parts must stay alive until Run() returns.
+  void JoinParts(std::span<Part> parts, std::latch* done) {
+    parts_ = parts;
+    parts_done_ = done;
+  }
+
+  // Parses whole [x, z] pairs from `begin` on, each followed by ',' or by the
+  // array's ']'. Up to `stop` (the next part's begin: true only if a pair
+  // ends exactly there) or, with npos, up to the ']' (stored in *end).
+  bool Pairs(size_t begin, size_t stop, size_t* end) {
+    i_ = begin;
+    while (true) {
+      if (Peek() != '[' || out_.size() >= max_points_ || !PairPoint()) return false;
+      SkipSpace();
+      if (Peek() == ']') {
+        *end = i_;
+        return stop == std::string_view::npos;
+      }
+      if (Peek() != ',') return false;
+      ++i_;
+      SkipSpace();
+      if (i_ >= stop) {
+        *end = i_;
+        return i_ == stop;
+      }
+    }
+  }
 
   std::optional<ApiError> Run(ParsedPoints* info) {
     SkipSpace();
@@ -52,7 +92,10 @@ class Scanner {
     SkipSpace();
     if (i_ != s_.size()) return Syntax("unexpected data after the JSON body");
     if (!saw_points) return Fail(ErrorCode::kMissingParameter, "the body needs a \"points\" array: {\"points\": [[x, z], ...]}");
-    if (info) info->lat_lon = lat_lon_;
+    if (info) {
+      info->lat_lon = lat_lon_;
+      info->parts_taken = parts_taken_;
+    }
     return std::nullopt;
   }
 
@@ -228,6 +271,9 @@ class Scanner {
     if (Peek() == ']') { ++i_; return true; }
     while (true) {
       SkipSpace();
+      if (!parts_.empty() && i_ == parts_.front().begin && TakeParts()) {
+        return Expect(']', "expected ',' or ']' in \"points\"");
+      }
       if (out_.size() >= max_points_) {
         Fail(ErrorCode::kTooManyPoints, "more than " + std::to_string(max_points_) +
                                             " points in one request (--max-points); split the batch");
@@ -322,6 +368,23 @@ class Scanner {
     return true;
   }
 
+  // Appends the parts' points and moves to the array's ']' when every part
+  // parsed whole and the sum is within the limit; else the caller goes on
+  // from here sequentially, as if there were no parts.
+  bool TakeParts() {
+    parts_done_->wait();
+    size_t total = out_.size();
+    for (const Part& part : parts_) {
+      if (!part.ok) return false;
+      total += part.points.size();
+    }
+    if (lat_lon_ || total > max_points_) return false;
+    for (const Part& part : parts_) out_.insert(out_.end(), part.points.begin(), part.points.end());
+    i_ = parts_.back().end;
+    parts_taken_ = unsigned(parts_.size());
+    return true;
+  }
+
   // All points of one request take one form.
   bool Form(bool lat_lon) {
     if (out_.empty()) { lat_lon_ = lat_lon; return true; }
@@ -338,17 +401,75 @@ class Scanner {
   bool lat_lon_ = false;
   std::string key_buffer_;
   std::optional<ApiError> error_;
+  std::span<Part> parts_;
+  std::latch* parts_done_ = nullptr;
+  unsigned parts_taken_ = 0;
 };
+
+bool IsJsonSpace(char c) { return c == ' ' || c == '\n' || c == '\r' || c == '\t'; }
+
+// The first '[' in [from, limit) that follows "]," (spaces allowed around the
+// comma): in a body of [x, z] pairs, where a pair begins. Elsewhere (inside a
+// string, another array) the scanner never reaches it as a point's start, or
+// the part starting there does not parse as pairs; both fall back.
+size_t FindPairStart(std::string_view s, size_t from, size_t limit) {
+  for (size_t p = s.find('[', from); p < limit; p = s.find('[', p + 1)) {
+    size_t q = p;
+    const auto previous = [&] {
+      while (q > 0 && IsJsonSpace(s[q - 1])) --q;
+      return q > 0 ? s[--q] : '\0';
+    };
+    if (previous() == ',' && previous() == ']') return p;
+  }
+  return std::string_view::npos;
+}
+
+// Where parts 1.. of `parts` begin: one pair start near each 1/parts of the body.
+std::vector<Scanner::Part> CutAtPairs(std::string_view body, unsigned parts) {
+  std::vector<Scanner::Part> cuts;
+  size_t from = 0;
+  for (unsigned k = 1; k < parts; ++k) {
+    const size_t at = FindPairStart(body, std::max(from, body.size() * k / parts), body.size() * (k + 1) / parts);
+    if (at == std::string_view::npos) continue;
+    Scanner::Part part;
+    part.begin = at;
+    cuts.push_back(std::move(part));
+    from = at + 1;
+  }
+  return cuts;
+}
 
 }  // namespace
 
 std::optional<ApiError> ParsePointsJson(std::string_view body, size_t max_points, std::vector<Point2>& out,
-                                        ParsedPoints* info) {
+                                        ParsedPoints* info, unsigned parts) {
   out.clear();
   // The smallest point, "[0,0]," is 6 bytes: reserving for that bounds the
   // vector to one allocation without over-reserving for padded JSON.
   out.reserve(std::min(max_points, body.size() / 6 + 1));
-  return Scanner(body, max_points, out).Run(info);
+  Scanner scanner(body, max_points, out);
+  std::vector<Scanner::Part> rest = parts > 1 ? CutAtPairs(body, parts) : std::vector<Scanner::Part>{};
+  if (rest.empty()) return scanner.Run(info);
+
+  std::latch done(std::ptrdiff_t(rest.size()));
+  scanner.JoinParts(rest, &done);
+  std::optional<ApiError> result;
+  ParallelParts(unsigned(rest.size() + 1), [&](unsigned part) {
+    if (part == 0) {
+      result = scanner.Run(info);
+      return;
+    }
+    Scanner::Part& p = rest[part - 1];
+    const size_t stop = part < rest.size() ? rest[part].begin : std::string_view::npos;
+    try {
+      p.points.reserve(std::min(max_points, (std::min(stop, body.size()) - p.begin) / 6 + 1));
+      p.ok = Scanner(body, max_points, p.points).Pairs(p.begin, stop, &p.end);
+    } catch (const std::bad_alloc&) {
+      p.ok = false;  // parsed again on the caller's thread
+    }
+    done.count_down();
+  });
+  return result;
 }
 
 std::optional<ApiError> ViewPointsBinary(std::string_view body, size_t max_points, std::vector<Point2>& scratch,

@@ -19,6 +19,8 @@ namespace terrain::api {
 struct ParsedPoints {
   // lat/lon points are stored as Point2{x = lon_deg, z = lat_deg}.
   bool lat_lon = false;
+  // Ranges parsed on other threads and taken in (0: parsed on one thread).
+  unsigned parts_taken = 0;
 };
 
 // Parses a JSON points body into `out` (cleared first). Fails with
@@ -27,8 +29,14 @@ struct ParsedPoints {
 // missing_parameter without "points", and too_many_points past `max_points`.
 // A coordinate too large for a double becomes infinity (that point has no
 // height); it does not fail the request.
+//
+// With `parts` > 1, a large [x, z] body is cut into that many byte ranges at
+// pair boundaries and they are parsed at once, one a thread (ParallelParts).
+// The result, points or error, is the sequential one: a range that does not
+// parse as whole pairs ending where the next range begins is parsed again by
+// the sequential scanner, which then gives the exact error.
 std::optional<ApiError> ParsePointsJson(std::string_view body, size_t max_points,
-                                        std::vector<Point2>& out, ParsedPoints* info);
+                                        std::vector<Point2>& out, ParsedPoints* info, unsigned parts = 1);
 
 // Views a binary points body as Point2s: in place when `body` is 8-byte
 // aligned (and the host little-endian), else copied into `scratch`. Fails with

@@ -585,6 +585,10 @@ namespace {
 // printing a 17-digit height costs more than computing it (docs/performance.md),
 // and below this a thread costs more than it saves.
 constexpr size_t kParallelFormatMinHeights = 32768;
+// From this many bytes (some 12 000 points) a JSON body of a batch that has
+// the server to itself is parsed in one part a core (bench/api_bench: 1.4x at
+// 10 000 points, 1.85x from 100 000 on 2 cores; at 1000 a thread costs more).
+constexpr size_t kParallelParseMinBytes = 256 << 10;
 
 // Appends the heights, comma-separated, as AppendJsonNumbersOrNull does;
 // large answers of a batch that has the server to itself are written in
@@ -617,6 +621,13 @@ void AppendHeights(std::string& body, std::span<const double> heights, bool alon
 }
 
 }  // namespace
+
+bool Service::HasTheCoresToItself(const ApiRequest& request) const {
+  // Splitting while other requests run took 3-8 % of the throughput of two
+  // clients (bench/http/compare.sh): the parts then wait for busy cores.
+  return batches_in_flight_.load(std::memory_order_relaxed) == 1 &&
+         (request.requests_in_progress == nullptr || request.requests_in_progress->load(std::memory_order_relaxed) <= 1);
+}
 
 ApiResponse Service::HandleHeights(const Entry& entry, const ApiRequest& request) {
   const std::string_view media = MediaType(request.content_type);
@@ -657,7 +668,8 @@ ApiResponse Service::HandleHeights(const Entry& entry, const ApiRequest& request
   }
 
   ParsedPoints info;
-  if (auto error = ParsePointsJson(request.body, config_.max_points, scratch.points, &info)) {
+  const unsigned parse_parts = HasTheCoresToItself(request) ? PartsFor(request.body.size(), kParallelParseMinBytes) : 1;
+  if (auto error = ParsePointsJson(request.body, config_.max_points, scratch.points, &info, parse_parts)) {
     return ErrorResponse(*error);
   }
   if (info.lat_lon) {
@@ -686,7 +698,7 @@ ApiResponse Service::HandleHeights(const Entry& entry, const ApiRequest& request
   // 24 characters is the longest shortest-round-trip double, plus a comma.
   body.reserve(n * 25 + 16);
   body += "{\"heights\":[";
-  AppendHeights(body, scratch.heights, batches_in_flight_.load(std::memory_order_relaxed) == 1);
+  AppendHeights(body, scratch.heights, HasTheCoresToItself(request));
   body += "]}";
   return JsonResponse(std::move(body), n);
 }

@@ -94,6 +94,9 @@ class Service {
   ApiResponse Dispatch(const Catalog& catalog, size_t route, std::string_view name, const ApiRequest& request);
   ApiResponse HandleHeight(const Entry& entry, const ApiRequest& request);
   ApiResponse HandleHeights(const Entry& entry, const ApiRequest& request);
+  // True while `request` is the only batch being handled and the transport
+  // serves no other request: then its parsing and printing use every core.
+  bool HasTheCoresToItself(const ApiRequest& request) const;
   ApiResponse HandleMetrics(const Catalog& catalog) const;
   ApiResponse HandleReload(const ApiRequest& request);
   void Log(std::string_view method, std::string_view path, int status, size_t points, uint64_t micros);
@@ -107,8 +110,7 @@ class Service {
   TerrainLoader loader_;  // guarded by reload_mutex_
   Metrics metrics_;
   std::function<std::string()> transport_metrics_;
-  // Batch height requests being handled now: a large JSON answer is written
-  // on every core only while it is the only one (else the cores are busy).
+  // Batch height requests being handled now (see HasTheCoresToItself).
   std::atomic<int> batches_in_flight_{0};
 };
 

@@ -37,6 +37,20 @@ def closed_by_server(sock, within):
         return False
 
 
+def requests_in_progress(server):
+    """The terrain_requests_in_progress gauge, read on a new connection (so it counts 1 itself)."""
+    text = requests.get(server.url + "/metrics", timeout=5, headers={"Connection": "close"}).text
+    return int(next(line.split()[-1] for line in text.splitlines()
+                    if line.startswith("terrain_requests_in_progress ")))
+
+
+def requests_in_progress_settles_at(server, want, within=5.0):
+    deadline = time.monotonic() + within
+    while (got := requests_in_progress(server)) != want and time.monotonic() < deadline:
+        time.sleep(0.05)
+    return got
+
+
 def test_slowloris_headers_are_cut_and_others_served(fresh_server, terrains):
     # 2 workers, 4 slowloris clients: without a header deadline the workers
     # would be theirs for as long as they keep trickling.
@@ -147,6 +161,8 @@ def test_client_that_stops_reading_is_dropped(fresh_server, terrains):
         # be free if it gave up on the greedy client: 8 MB cannot fit in a
         # 4 MB send buffer plus the client's 8 KB receive window.
         assert healthz_ok(server, timeout=5.0) < 4.0
+        # The dropped request, whose answer was never written, is not left counted.
+        assert requests_in_progress_settles_at(server, 1) == 1
     finally:
         greedy.close()
 
@@ -167,3 +183,33 @@ def test_stop_does_not_wait_for_idle_keep_alive_clients(fresh_server, terrains):
     finally:
         for s in sessions:
             s.close()
+
+
+def test_requests_in_progress_counts_requests_not_connections(fresh_server, terrains):
+    """terrain_requests_in_progress (what a large batch checks before it spreads over the cores)
+    counts a request from its headers to its answer, and forgets one whose client went away."""
+    server = fresh_server("--no-access-log", terrains["rand"].manifest_path)
+    in_progress = lambda: requests_in_progress(server)  # noqa: E731
+    settles_at = lambda want: requests_in_progress_settles_at(server, want)  # noqa: E731
+
+    assert in_progress() == 1  # the metrics request itself
+    head = (f"POST /v1/terrains/rand/heights HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+            f"Content-Length: 1000\r\n\r\n").encode()
+    uploading = socket.create_connection((server.host, server.port), timeout=5)
+    idle = socket.create_connection((server.host, server.port), timeout=5)
+    try:
+        uploading.sendall(head + b'{"points": [[0, 0]')  # the rest of the body never comes
+        assert settles_at(2) == 2
+        # An answered keep-alive request no longer counts while its connection waits.
+        idle.sendall(b"GET /healthz HTTP/1.1\r\nHost: x\r\n\r\n")
+        assert idle.recv(4096).startswith(b"HTTP/1.1 200")
+        assert settles_at(2) == 2
+        uploading.close()  # gone mid-body: its request ends with the connection
+        assert settles_at(1) == 1
+        # A request that cannot be parsed is answered and closed; it is not left counted.
+        idle.sendall(b"GET /healthz HTTP/1.1 junk\r\n\r\n")
+        assert closed_by_server(idle, 5.0)
+        assert settles_at(1) == 1
+    finally:
+        uploading.close()
+        idle.close()

@@ -170,6 +170,108 @@ TEST(PointsJson, RandomBodiesRoundTripThroughTheFormatter) {
   EXPECT_EQ(std::memcmp(got.data(), want.data(), want.size() * sizeof(Point2)), 0);
 }
 
+// ---- Parsing in parts: every answer, points or error, is the sequential one.
+
+// A body of `n` random pairs, in a random layout of spaces.
+std::string RandomPairsBody(size_t n, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> coord(-1e5, 1e5);
+  const char* spaces[] = {"", "", "", " ", "\n", " \t ", "\r\n"};
+  const auto space = [&] { return spaces[rng() % std::size(spaces)]; };
+  std::string body = "{\"points\":";
+  body += space();
+  body += '[';
+  for (size_t i = 0; i < n; ++i) {
+    if (i) (body += space()) += ',';
+    ((body += space()) += '[') += space();
+    AppendJsonNumber(body, rng() % 4 == 0 ? double(int(coord(rng))) : coord(rng));
+    (body += space()) += ',';
+    AppendJsonNumber(body += space(), coord(rng));
+    (body += space()) += ']';
+  }
+  (body += space()) += "]}";
+  return body;
+}
+
+// Parses `body` on one thread and in `parts`, and checks the two agree.
+// Returns the parts taken in (0 when the parallel parse fell back).
+unsigned ExpectSameInParts(const std::string& body, unsigned parts, size_t max_points = kNoLimit) {
+  std::vector<Point2> one, many;
+  ParsedPoints one_info, many_info;
+  const auto one_error = ParsePointsJson(body, max_points, one, &one_info, 1);
+  const auto many_error = ParsePointsJson(body, max_points, many, &many_info, parts);
+  EXPECT_EQ(bool(one_error), bool(many_error)) << body.substr(0, 200);
+  if (one_error && many_error) {
+    EXPECT_EQ(one_error->code, many_error->code);
+    EXPECT_EQ(one_error->message, many_error->message);
+    return 0;
+  }
+  EXPECT_EQ(one_info.lat_lon, many_info.lat_lon);
+  EXPECT_EQ(one_info.parts_taken, 0u);
+  EXPECT_EQ(one.size(), many.size());
+  if (one.size() == many.size() && !one.empty()) {
+    EXPECT_EQ(std::memcmp(one.data(), many.data(), one.size() * sizeof(Point2)), 0);
+  }
+  return many_info.parts_taken;
+}
+
+TEST(PointsJsonInParts, RandomBodiesParseTheSameInEveryNumberOfParts) {
+  std::mt19937_64 rng(11);
+  for (size_t n : {1, 2, 3, 5, 17, 100, 2000}) {
+    const std::string body = RandomPairsBody(n, rng);
+    for (unsigned parts : {2u, 3u, 4u, 7u, 16u}) {
+      const unsigned taken = ExpectSameInParts(body, parts);
+      // Every cut that found a pair start was taken in.
+      if (n >= 100) {
+        EXPECT_EQ(taken, parts - 1) << n << " points in " << parts;
+      }
+    }
+  }
+}
+
+TEST(PointsJsonInParts, DamagedBodiesFailWithTheSequentialError) {
+  std::mt19937_64 rng(12);
+  const std::string clean = RandomPairsBody(400, rng);
+  const char* inserts[] = {"\"x\"", "{", "}", "[", "]", ",", "]]", "],[", "[1,2]", "nul", "1e999", "-", "\x01", "\xff"};
+  for (int trial = 0; trial < 600; ++trial) {
+    std::string body = clean;
+    const size_t at = rng() % body.size();
+    switch (trial % 4) {
+      case 0: body.erase(at, 1 + rng() % 3); break;
+      case 1: body.insert(at, inserts[rng() % std::size(inserts)]); break;
+      case 2: body[at] = inserts[rng() % std::size(inserts)][0]; break;
+      case 3: body.resize(at); break;
+    }
+    ExpectSameInParts(body, 2 + unsigned(trial % 7));
+  }
+}
+
+TEST(PointsJsonInParts, CutsOutsideThePointsArrayFallBack) {
+  // Pairs after the points array (an unknown field), in a key, or only the
+  // lat/lon form: the parts are not taken, and the errors are the scanner's.
+  std::string pairs;
+  for (int i = 0; i < 300; ++i) pairs += std::string(i ? "," : "") + "[" + std::to_string(i) + ",1]";
+  EXPECT_EQ(ExpectSameInParts("{\"points\": [[1,2]], \"extra\": [" + pairs + "]}", 4), 0u);
+  EXPECT_EQ(ExpectSameInParts("{\"" + pairs + "\": 1, \"points\": [[1,2]]}", 4), 0u);
+  EXPECT_EQ(ExpectSameInParts("{\"points\": [" + pairs + "], \"points\": [" + pairs + "]}", 4), 0u);
+  std::string objects;
+  for (int i = 0; i < 300; ++i) objects += std::string(i ? "," : "") + "{\"lat\": 1, \"lon\": " + std::to_string(i) + "}";
+  EXPECT_EQ(ExpectSameInParts("{\"points\": [" + objects + "]}", 4), 0u);
+  // Mixed forms after a cut, and nested pairs at a cut.
+  EXPECT_EQ(ExpectSameInParts("{\"points\": [" + objects + "," + pairs + "]}", 4), 0u);
+  EXPECT_EQ(ExpectSameInParts("{\"points\": [" + pairs + ",[" + pairs + "]]}", 2), 0u);
+  // The cut pairs parse, and the whole body is still one object.
+  EXPECT_EQ(ExpectSameInParts("{\"points\": [" + pairs + "]", 4), 0u);
+  EXPECT_EQ(ExpectSameInParts("{\"points\": [" + pairs + "]} x", 4), 0u);
+  EXPECT_EQ(ExpectSameInParts("{\"points\": [" + pairs + "]}", 4), 3u);
+}
+
+TEST(PointsJsonInParts, TheLimitHoldsAcrossParts) {
+  std::mt19937_64 rng(13);
+  const std::string body = RandomPairsBody(1000, rng);
+  EXPECT_EQ(ExpectSameInParts(body, 4, 1000), 3u);
+  for (size_t limit : {999, 500, 100, 1}) EXPECT_EQ(ExpectSameInParts(body, 4, limit), 0u) << limit;
+}
+
 TEST(PointsBinary, ViewsAlignedBodiesInPlace) {
   std::vector<double> raw = {1, 2, 3, 4};
   std::string_view body(reinterpret_cast<const char*>(raw.data()), raw.size() * sizeof(double));

@@ -144,8 +144,9 @@ TEST_F(ServiceTest, BatchJsonAnswersNullForPointsWithoutHeight) {
 }
 
 // Answers of 32768 heights and more are written in one part a core and
-// joined: every size around the part edges, with points without a height
-// (null) among them, must read back as the core's heights in order.
+// joined, and bodies from 256 KiB (all of these) are parsed so: every
+// size around the part edges, with points without a height (null) among them,
+// must read back as the core's heights in order.
 TEST(ServiceLargeBatch, JsonAnswerInPartsIsTheCoresHeightsInOrder) {
   ServiceConfig config;
   config.max_points = 200000;
