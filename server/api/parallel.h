@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <exception>
 #include <system_error>
 #include <thread>
 #include <vector>
@@ -62,7 +63,8 @@ inline unsigned PartsFor(size_t n, size_t min_items) { return n < min_items ? 1u
 // Runs fn(part) for every part in [0, parts): part 0 on the calling thread,
 // each other on a thread of its own; returns when all are done. For work the
 // caller has cut into parts that write apart (no lazy tiles are read: tile
-// failures are not passed on, as ParallelFor does).
+// failures are not passed on, as ParallelFor does). An exception from part 0
+// is rethrown once the other parts are joined; the others must not throw.
 template <typename Fn>
 void ParallelParts(unsigned parts, Fn&& fn) {
   std::vector<std::thread> threads;
@@ -74,8 +76,14 @@ void ParallelParts(unsigned parts, Fn&& fn) {
       fn(part);  // no thread to be had: this part runs here, and the answer is the same
     }
   }
-  if (parts > 0) fn(0u);
+  std::exception_ptr failure;
+  try {
+    if (parts > 0) fn(0u);
+  } catch (...) {
+    failure = std::current_exception();  // a joinable std::thread must not be destroyed
+  }
   for (std::thread& t : threads) t.join();
+  if (failure) std::rethrow_exception(failure);
 }
 
 }  // namespace terrain::api

@@ -7,7 +7,6 @@
 #include <cstring>
 #include <latch>
 #include <limits>
-#include <new>
 #include <string>
 
 #include "api/json_number.h"
@@ -464,8 +463,8 @@ std::optional<ApiError> ParsePointsJson(std::string_view body, size_t max_points
     try {
       p.points.reserve(std::min(max_points, (std::min(stop, body.size()) - p.begin) / 6 + 1));
       p.ok = Scanner(body, max_points, p.points).Pairs(p.begin, stop, &p.end);
-    } catch (const std::bad_alloc&) {
-      p.ok = false;  // parsed again on the caller's thread
+    } catch (...) {  // (out of memory) this part is parsed again on the caller's thread
+      p.ok = false;
     }
     done.count_down();
   });

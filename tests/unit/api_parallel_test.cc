@@ -1,0 +1,52 @@
+// ParallelFor and ParallelParts: every index and every part runs exactly once,
+// and an exception from the calling thread's part leaves no thread unjoined.
+#include "api/parallel.h"
+
+#include <atomic>
+#include <chrono>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace terrain::api {
+namespace {
+
+TEST(ParallelFor, EveryIndexRunsOnce) {
+  for (size_t n : {size_t(0), size_t(1), kParallelMinItems - 1, kParallelMinItems, size_t(100003)}) {
+    std::vector<std::atomic<int>> runs(n);
+    ParallelFor(n, [&](size_t i) { runs[i].fetch_add(1); });
+    for (size_t i = 0; i < n; ++i) ASSERT_EQ(runs[i].load(), 1) << n << " items, index " << i;
+  }
+}
+
+TEST(ParallelParts, EveryPartRunsOnceAndPartZeroOnTheCaller) {
+  for (unsigned parts : {0u, 1u, 2u, 5u}) {
+    std::vector<std::atomic<int>> runs(parts);
+    std::thread::id part_zero;
+    ParallelParts(parts, [&](unsigned part) {
+      runs[part].fetch_add(1);
+      if (part == 0) part_zero = std::this_thread::get_id();
+    });
+    for (unsigned p = 0; p < parts; ++p) EXPECT_EQ(runs[p].load(), 1) << parts << " parts, part " << p;
+    if (parts > 0) {
+      EXPECT_EQ(part_zero, std::this_thread::get_id());
+    }
+  }
+}
+
+TEST(ParallelParts, AnExceptionFromPartZeroIsRethrownAfterTheOthersFinish) {
+  std::atomic<int> finished{0};
+  EXPECT_THROW(ParallelParts(3,
+                             [&](unsigned part) {
+                               if (part == 0) throw std::runtime_error("part 0 failed");
+                               std::this_thread::sleep_for(std::chrono::milliseconds(50));
+                               finished.fetch_add(1);
+                             }),
+               std::runtime_error);
+  EXPECT_EQ(finished.load(), 2);  // joined before the exception left
+}
+
+}  // namespace
+}  // namespace terrain::api
