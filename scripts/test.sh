@@ -10,7 +10,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/build.sh
-./scripts/install-deps.sh gdal-bin   # GDAL's tools: the outside reference of tests/http/test_gdal_reference.py
+# GDAL's tools: the outside reference of tests/http/test_gdal_reference.py; wrk runs the load-test
+# scripts in tests/client/test_loadtest.py.
+./scripts/install-deps.sh gdal-bin wrk
 ./scripts/python-env.sh
 ctest --test-dir build --output-on-failure -j "$(nproc)" --timeout 300 "$@"
 ./scripts/soak.sh "${SOAK_SECONDS:-20}"

@@ -1,24 +1,15 @@
 -- Shared by the wrk scripts: random in-bounds points and a machine-readable done().
 -- Environment: BENCH_BOUNDS="MIN_X,MAX_X,MIN_Z,MAX_Z" (default: terrain "demo"),
 -- BENCH_SEED (default 1), BENCH_LABEL (printed with the result).
+-- The points come from the load-test scripts' module (client/loadtest/common.lua).
+local here = debug.getinfo(1, "S").source:match("@?(.*/)") or "./"
+local loadtest = dofile(here .. "../../client/loadtest/common.lua")
 local M = {}
-
-function M.bounds()
-  local b = os.getenv("BENCH_BOUNDS") or "-14304,14304,-14800,14800"
-  local v = {}
-  for n in string.gmatch(b, "[^,]+") do v[#v + 1] = tonumber(n) end
-  return v[1], v[2], v[3], v[4]
-end
 
 -- n random points, the same list in every wrk thread and every run (seeded).
 function M.points(n)
-  local min_x, max_x, min_z, max_z = M.bounds()
-  math.randomseed(tonumber(os.getenv("BENCH_SEED") or "1"))
-  local pts = {}
-  for i = 1, n do
-    pts[i] = { min_x + math.random() * (max_x - min_x), min_z + math.random() * (max_z - min_z) }
-  end
-  return pts
+  return loadtest.random_points(n, os.getenv("BENCH_BOUNDS") or loadtest.demo_bounds,
+                                tonumber(os.getenv("BENCH_SEED") or "1"))
 end
 
 function M.done(summary, latency, requests)

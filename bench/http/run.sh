@@ -52,13 +52,7 @@ RESULTS=$OUT/results.txt
 log() { echo "[$(date +%H:%M:%S)] $*" >&2; }
 
 # --- tools -------------------------------------------------------------------
-if ! command -v wrk >/dev/null; then
-  sudo_cmd=()
-  [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
-  log "installing wrk (Debian package)"
-  "${sudo_cmd[@]}" apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends wrk
-fi
+command -v wrk >/dev/null || "$ROOT/scripts/install-deps.sh" wrk >&2
 if [ ! -f "$BUILD/build.ninja" ]; then
   cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release >&2
 fi

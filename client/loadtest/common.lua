@@ -1,26 +1,33 @@
 -- Shared by the load-test scripts: the terrain, its bounds and random points.
 -- Environment: TERRAIN (default demo), BOUNDS="MIN_X,MAX_X,MIN_Z,MAX_Z" (default: demo's),
 -- SEED (default 1). Read the bounds of your terrain from GET /v1/terrains/NAME.
+-- bench/http/common.lua builds on this file with its own variable names.
 local M = {}
 
 M.terrain = os.getenv("TERRAIN") or "demo"
+M.demo_bounds = "-14304,14304,-14800,14800"
 
-function M.bounds()
-  local b = os.getenv("BOUNDS") or "-14304,14304,-14800,14800"
+-- "MIN_X,MAX_X,MIN_Z,MAX_Z" as four numbers.
+function M.parse_bounds(text)
   local v = {}
-  for n in string.gmatch(b, "[^,]+") do v[#v + 1] = tonumber(n) end
+  for n in string.gmatch(text, "[^,]+") do v[#v + 1] = tonumber(n) end
   return v[1], v[2], v[3], v[4]
 end
 
--- n random in-bounds points, the same in every wrk thread (seeded).
-function M.points(n)
-  local min_x, max_x, min_z, max_z = M.bounds()
-  math.randomseed(tonumber(os.getenv("SEED") or "1"))
+-- n random points within `bounds` (text as above), the same list in every wrk
+-- thread and every run for one seed.
+function M.random_points(n, bounds, seed)
+  local min_x, max_x, min_z, max_z = M.parse_bounds(bounds)
+  math.randomseed(seed)
   local pts = {}
   for i = 1, n do
     pts[i] = { min_x + math.random() * (max_x - min_x), min_z + math.random() * (max_z - min_z) }
   end
   return pts
+end
+
+function M.points(n)
+  return M.random_points(n, os.getenv("BOUNDS") or M.demo_bounds, tonumber(os.getenv("SEED") or "1"))
 end
 
 function M.done(summary, latency, requests)
