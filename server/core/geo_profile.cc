@@ -1,7 +1,6 @@
 #include "core/geo_profile.h"
 
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -9,16 +8,6 @@
 #include <GeographicLib/GeodesicLine.hpp>
 
 namespace terrain {
-
-namespace {
-// A sample count that may exceed any integer type (a huge path over a tiny
-// spacing), printed without a float-to-integer conversion.
-std::string FormatCount(double n) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.0f", n);
-  return buf;
-}
-}  // namespace
 
 Result<std::vector<GeoProfileSample>> GeodesicProfile(const Surface& surface, const GeoFrame& frame,
                                                       const GeoProfileRequest& r) {
@@ -42,13 +31,10 @@ Result<std::vector<GeoProfileSample>> GeodesicProfile(const Surface& surface, co
     starts[i + 1] = starts[i] + legs.back().Distance();
   }
   const double total = starts.back();
-  const double step = by_spacing ? r.spacing_m : total / double(r.samples - 1);
-  const double spaced = step > 0 ? std::floor(total / step) + 1 : 1;
-  if (spaced > double(r.max_samples) || double(r.path.size()) > double(r.max_samples)) {
-    return ResourceExhausted("the profile would have " + FormatCount(spaced + double(r.path.size())) +
-                           " samples, more than the limit of " + std::to_string(r.max_samples) +
-                           "; use a larger spacing or fewer samples");
-  }
+  const Result<ProfileSpacing> plan =
+      PlanProfileSpacing(total, by_spacing, r.spacing_m, r.samples, r.path.size(), r.max_samples);
+  if (!plan.ok()) return plan.status();
+  const double step = plan->step, spaced = plan->count;
 
   std::vector<GeoProfileSample> out;
   out.reserve(size_t(spaced) + r.path.size());

@@ -28,17 +28,28 @@ bool Crossings(double c0, double d0, double dc, double dd, double a, double b, s
   return true;
 }
 
-}  // namespace
-
-namespace {
-// A sample count that may exceed any integer type (a huge path over a tiny
-// spacing), printed without a float-to-integer conversion.
+// A sample count that may exceed any integer type, printed without a
+// float-to-integer conversion.
 std::string FormatCount(double n) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.0f", n);
   return buf;
 }
+
 }  // namespace
+
+Result<ProfileSpacing> PlanProfileSpacing(double total, bool by_spacing, double spacing, int64_t samples,
+                                          size_t vertices, size_t max_samples) {
+  ProfileSpacing plan;
+  plan.step = by_spacing ? spacing : total / double(samples - 1);
+  plan.count = plan.step > 0 ? std::floor(total / plan.step) + 1 : 1;
+  if (plan.count > double(max_samples) || double(vertices) > double(max_samples)) {
+    return ResourceExhausted("the profile would have " + FormatCount(plan.count + double(vertices)) +
+                             " samples, more than the limit of " + std::to_string(max_samples) +
+                             "; use a larger spacing or fewer samples");
+  }
+  return plan;
+}
 
 Result<std::vector<ProfileSample>> Profile(const Surface& surface, const ProfileRequest& r) {
   if (r.path.size() < 2) return InvalidArgument("a profile path needs at least 2 points");
@@ -56,15 +67,11 @@ Result<std::vector<ProfileSample>> Profile(const Surface& surface, const Profile
   }
   const double total = starts.back();
   if (!std::isfinite(total)) return InvalidArgument("the path is too long to measure");
-  const double step = by_spacing ? r.spacing : total / double(r.samples - 1);
-  const double spaced = step > 0 ? std::floor(total / step) + 1 : 1;
-  // A loose bound before any work (vertices may merge with samples); the
-  // exact limit applies to the merged answer below.
-  if (spaced > double(r.max_samples) || double(r.path.size()) > double(r.max_samples)) {
-    return ResourceExhausted("the profile would have " + FormatCount(spaced + double(r.path.size())) +
-                           " samples, more than the limit of " + std::to_string(r.max_samples) +
-                           "; use a larger spacing or fewer samples");
-  }
+  // The exact limit applies to the merged answer below.
+  const Result<ProfileSpacing> plan =
+      PlanProfileSpacing(total, by_spacing, r.spacing, r.samples, r.path.size(), r.max_samples);
+  if (!plan.ok()) return plan.status();
+  const double step = plan->step, spaced = plan->count;
 
   std::vector<Sample> samples;
   samples.reserve(size_t(spaced) + r.path.size());

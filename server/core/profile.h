@@ -41,4 +41,19 @@ struct ProfileSample {
 // for more samples than max_samples (the message says how many).
 Result<std::vector<ProfileSample>> Profile(const Surface& surface, const ProfileRequest& request);
 
+// Evenly spaced samples over a path `total` long, shared by the local and the
+// geodesic profile: one every `step`; `count` of them, as a double (a huge
+// path over a tiny spacing passes any integer type).
+struct ProfileSpacing {
+  double step = 0;
+  double count = 1;
+};
+
+// The spacing asked (`spacing` when `by_spacing`, else `samples` over the
+// whole path), or ResourceExhausted when the samples plus the path's
+// `vertices` could pass `max_samples`. A loose bound, checked before any work:
+// vertices may merge with samples, and the callers check the merged answer.
+Result<ProfileSpacing> PlanProfileSpacing(double total, bool by_spacing, double spacing, int64_t samples,
+                                          size_t vertices, size_t max_samples);
+
 }  // namespace terrain
