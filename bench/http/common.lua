@@ -12,6 +12,11 @@ function M.points(n)
                                 tonumber(os.getenv("BENCH_SEED") or "1"))
 end
 
+-- init() and request() over 4096 of these points (see client/loadtest/common.lua).
+function M.cycling(make)
+  return loadtest.cycling(M.points, make)
+end
+
 function M.done(summary, latency, requests)
   local e = summary.errors
   local secs = summary.duration / 1e6

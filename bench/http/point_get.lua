@@ -4,18 +4,9 @@ package.path = (os.getenv("BENCH_HTTP_DIR") or ".") .. "/?.lua;" .. package.path
 local common = require("common")
 
 local path = os.getenv("BENCH_PATH") or "/v1/terrains/demo/height"
-local reqs = {}
-local i = 0
 
-function init(args)
-  for k, p in ipairs(common.points(4096)) do
-    reqs[k] = wrk.format("GET", string.format("%s?x=%.3f&z=%.3f", path, p[1], p[2]))
-  end
-end
-
-function request()
-  i = i % #reqs + 1
-  return reqs[i]
-end
+init, request = common.cycling(function(p)
+  return wrk.format("GET", string.format("%s?x=%.3f&z=%.3f", path, p[1], p[2]))
+end)
 
 done = common.done

@@ -3,26 +3,16 @@
 package.path = (os.getenv("BENCH_HTTP_DIR") or ".") .. "/?.lua;" .. package.path
 local common = require("common")
 
-local reqs = {}
-local i = 0
 local threads = {}
 
 function setup(thread)
   threads[#threads + 1] = thread
 end
 
-function init(args)
-  local headers = { ["Content-Type"] = "application/json" }
-  for k, p in ipairs(common.points(4096)) do
-    local body = string.format('{"shape":[{"lat":%.6f,"lon":%.6f}]}', p[2], p[1])
-    reqs[k] = wrk.format("POST", "/height", headers, body)
-  end
-end
-
-function request()
-  i = i % #reqs + 1
-  return reqs[i]
-end
+local headers = { ["Content-Type"] = "application/json" }
+init, request = common.cycling(function(p)
+  return wrk.format("POST", "/height", headers, string.format('{"shape":[{"lat":%.6f,"lon":%.6f}]}', p[2], p[1]))
+end)
 
 function response(status, headers, body)
   -- A tile Valhalla cannot read answers 200 with null heights: count that as an error.

@@ -30,6 +30,20 @@ function M.points(n)
   return M.random_points(n, os.getenv("BOUNDS") or M.demo_bounds, tonumber(os.getenv("SEED") or "1"))
 end
 
+-- wrk's init() and request() for requests made once per point of points(4096)
+-- by make(point) and then sent in turn: init, request = common.cycling(common.points, make).
+function M.cycling(points, make)
+  local reqs, i = {}, 0
+  local function init()
+    for k, p in ipairs(points(4096)) do reqs[k] = make(p) end
+  end
+  local function request()
+    i = i % #reqs + 1
+    return reqs[i]
+  end
+  return init, request
+end
+
 function M.done(summary, latency, requests)
   io.write(string.format("requests/s %.0f, p50 %.3f ms, p99 %.3f ms, max %.3f ms, non-2xx %d\n",
     summary.requests / (summary.duration / 1e6), latency:percentile(50) / 1000,

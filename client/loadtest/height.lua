@@ -2,17 +2,9 @@
 -- Single-point GET /v1/terrains/$TERRAIN/height at 4096 random in-bounds points.
 package.path = (debug.getinfo(1, "S").source:match("@?(.*/)") or "./") .. "?.lua;" .. package.path
 local common = require("common")
-local reqs, i = {}, 0
 
-function init(args)
-  for k, p in ipairs(common.points(4096)) do
-    reqs[k] = wrk.format("GET", string.format("/v1/terrains/%s/height?x=%.3f&z=%.3f", common.terrain, p[1], p[2]))
-  end
-end
-
-function request()
-  i = i % #reqs + 1
-  return reqs[i]
-end
+init, request = common.cycling(common.points, function(p)
+  return wrk.format("GET", string.format("/v1/terrains/%s/height?x=%.3f&z=%.3f", common.terrain, p[1], p[2]))
+end)
 
 done = common.done

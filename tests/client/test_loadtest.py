@@ -1,4 +1,4 @@
-"""The wrk load-test scripts (client/loadtest/*.lua, and bench/http/point_get.lua that builds on
+"""The wrk load-test scripts (client/loadtest/*.lua, and bench/http's wrk scripts that build on
 their points module) against the real server on data/: each runs for a second, gets answers, and
 prints its summary line with no error."""
 from __future__ import annotations
@@ -53,3 +53,14 @@ def test_bench_point_script_uses_the_shared_points(server):
     m = re.search(r"RESULT label=test requests=(\d+) .* errors_status=(\d+) errors_timeout=(\d+)", out)
     assert m, out
     assert int(m.group(1)) > 0 and m.group(2) == "0" and m.group(3) == "0", out
+
+
+def test_bench_valhalla_script_runs(server):
+    """valhalla_point.lua speaks Valhalla's /height, which this server does not have: every
+    answer is a 404, but the script must run and report (run.sh reads its lines)."""
+    out = wrk(BENCH_HTTP / "valhalla_point.lua", server.url, cwd=BENCH_HTTP,
+              env={"PATH": "/usr/bin:/bin", "BENCH_HTTP_DIR": str(BENCH_HTTP), "BENCH_LABEL": "v",
+                   "BENCH_BOUNDS": "-84.4,-84.1,36.45,36.73"})
+    m = re.search(r"RESULT label=v requests=(\d+) .* errors_status=(\d+)", out)
+    assert m and "NULLS 0" in out, out
+    assert int(m.group(1)) > 0 and int(m.group(2)) == int(m.group(1)), out
