@@ -1,8 +1,10 @@
 // ParsePointsJson, the one-pass batch body parser, checked against
 // nlohmann::json as the reference: a body it accepts must be JSON, with the
-// same points (coordinates equal to nlohmann's, which are correctly rounded).
+// same points (coordinates equal to nlohmann's, which are correctly rounded);
+// and parsed in 2-4 parts on threads, it must give the same points or error.
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <string_view>
 #include <vector>
 
@@ -24,6 +26,23 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::vector<terrain::Point2> points;
   terrain::api::ParsedPoints info;
   const auto error = terrain::api::ParsePointsJson(body, 64, points, &info);
+  {
+    // In parts, on threads, as the server parses a large body: the same
+    // points, or the same error word for word.
+    std::vector<terrain::Point2> in_parts;
+    terrain::api::ParsedPoints parts_info;
+    const unsigned parts = 2 + unsigned(size % 3);
+    const auto parts_error = terrain::api::ParsePointsJson(body, 64, in_parts, &parts_info, parts);
+    FUZZ_CHECK(bool(error) == bool(parts_error), "in %u parts: %s", parts, parts_error ? "an error" : "accepted");
+    if (error) {
+      FUZZ_CHECK(error->code == parts_error->code && error->message == parts_error->message,
+                 "in %u parts: '%s' instead of '%s'", parts, parts_error->message.c_str(), error->message.c_str());
+    } else {
+      FUZZ_CHECK(in_parts.size() == points.size() && parts_info.lat_lon == info.lat_lon &&
+                     (points.empty() || std::memcmp(in_parts.data(), points.data(), points.size() * sizeof points[0]) == 0),
+                 "in %u parts: other points", parts);
+    }
+  }
   if (error) return 0;
   FUZZ_CHECK(points.size() <= 64, "more points than max_points");
   // Accepted: it must be the JSON object {"points": [...]} with these points.
