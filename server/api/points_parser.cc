@@ -15,6 +15,8 @@
 namespace terrain::api {
 namespace {
 
+bool IsJsonSpace(char c) { return c == ' ' || c == '\n' || c == '\r' || c == '\t'; }
+
 // A one-pass scanner over the exact shapes this route takes. Every method
 // returns false after recording the first error.
 class Scanner {
@@ -101,7 +103,7 @@ class Scanner {
  private:
   char Peek() const { return i_ < s_.size() ? s_[i_] : '\0'; }
   void SkipSpace() {
-    while (i_ < s_.size() && (s_[i_] == ' ' || s_[i_] == '\n' || s_[i_] == '\r' || s_[i_] == '\t')) ++i_;
+    while (i_ < s_.size() && IsJsonSpace(s_[i_])) ++i_;
   }
   std::optional<ApiError> Fail(ErrorCode code, std::string message) {
     if (!error_) error_ = ApiError{code, std::move(message)};
@@ -404,8 +406,6 @@ class Scanner {
   std::latch* parts_done_ = nullptr;
   unsigned parts_taken_ = 0;
 };
-
-bool IsJsonSpace(char c) { return c == ' ' || c == '\n' || c == '\r' || c == '\t'; }
 
 // The first '[' in [from, limit) that follows "]," (spaces allowed around the
 // comma): in a body of [x, z] pairs, where a pair begins. Elsewhere (inside a
