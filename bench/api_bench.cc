@@ -17,6 +17,7 @@
 #include <iterator>
 #endif
 
+#include <charconv>
 #include <cstdio>
 #include <cmath>
 #include <cstdlib>
@@ -143,8 +144,9 @@ void BM_ParsePointsJson(benchmark::State& state) {
   state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(n));
 }
 
-// The shortest round-trip formatting of the answers alone: std::to_chars
-// (what the server uses) on heights of the demo terrain.
+// The shortest round-trip formatting of the answers alone, on heights of
+// the demo terrain: the server's writer (WriteShortestDouble), and
+// std::to_chars, which writes the same characters, for reference.
 std::vector<double> DemoHeights(size_t n) {
   const std::vector<Point2> points = RandomPoints(n);
   std::vector<double> heights(n);
@@ -152,13 +154,27 @@ std::vector<double> DemoHeights(size_t n) {
   return heights;
 }
 
-void BM_FormatHeightsToChars(benchmark::State& state) {
+void BM_FormatHeights(benchmark::State& state) {
   const std::vector<double> heights = DemoHeights(size_t(state.range(0)));
   std::string out;
   for (auto _ : state) {
     out.clear();
     terrain::api::AppendJsonNumbersOrNull(out, heights);
     benchmark::DoNotOptimize(out.data());
+  }
+  state.SetItemsProcessed(int64_t(state.iterations()) * state.range(0));
+}
+
+void BM_FormatHeightsToChars(benchmark::State& state) {
+  const std::vector<double> heights = DemoHeights(size_t(state.range(0)));
+  std::string out(heights.size() * 25, '\0');
+  for (auto _ : state) {
+    char* p = out.data();
+    for (size_t i = 0; i < heights.size(); ++i) {
+      if (i) *p++ = ',';
+      p = std::to_chars(p, p + 24, heights[i]).ptr;
+    }
+    benchmark::DoNotOptimize(p);
   }
   state.SetItemsProcessed(int64_t(state.iterations()) * state.range(0));
 }
@@ -213,6 +229,7 @@ BENCHMARK(BM_ParsePointsSimdjson)->Arg(1000)->Arg(100000)->Arg(1000000)->UseReal
 BENCHMARK(BM_FormatHeightsFmt)->Arg(100000)->UseRealTime();
 #endif
 
+BENCHMARK(BM_FormatHeights)->Arg(100000)->UseRealTime();
 BENCHMARK(BM_FormatHeightsToChars)->Arg(100000)->UseRealTime();
 BENCHMARK(BM_HandleJson)->Arg(1000)->Arg(100000)->Arg(1000000)->UseRealTime();
 BENCHMARK(BM_HandleBinary)->Arg(1000)->Arg(100000)->Arg(1000000)->UseRealTime();

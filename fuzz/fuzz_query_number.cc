@@ -1,8 +1,13 @@
 // The query-string path: ParseJsonNumber on the whole input (checked against
-// glibc's correctly rounded strtod and against its own round trip), then the
+// glibc's correctly rounded strtod and against its own round trip; the
+// answer writer against std::to_chars on that value and on the input's first
+// eight bytes taken as a double, with the exponent folded into the range of
+// heights now and then), then the
 // input as a decoded query string, key=value&key=value (httplib decodes
 // before the service sees it), on GET .../height and the GET compatibility
 // routes, whose answers must be 2xx-4xx JSON.
+#include <bit>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -18,6 +23,17 @@ namespace {
 using terrain::api::QueryParams;
 
 bool SameDouble(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// The answer writer against std::to_chars, which must write the same characters.
+void CheckFormatting(double v) {
+  if (!std::isfinite(v)) return;
+  std::string ours;
+  terrain::api::AppendJsonNumber(ours, v);
+  char standard[64];
+  const char* end = std::to_chars(standard, standard + sizeof standard, v).ptr;
+  FUZZ_CHECK(ours == std::string_view(standard, size_t(end - standard)), "%.17g: ours \"%s\", to_chars \"%.*s\"", v,
+             ours.c_str(), int(end - standard), standard);
+}
 
 void CheckNumber(std::string_view text) {
   using namespace terrain::api;
@@ -38,6 +54,7 @@ void CheckNumber(std::string_view text) {
     AppendJsonNumber(out, *v);
     const std::optional<double> back = ParseJsonNumber(out);
     FUZZ_CHECK(back && SameDouble(*back, *v), "round trip of %.17g through \"%s\"", *v, out.c_str());
+    CheckFormatting(*v);
   }
 }
 
@@ -59,6 +76,14 @@ QueryParams ParseQuery(std::string_view text) {
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   CheckNumber(text);
+  if (size >= 8) {
+    uint64_t bits;
+    std::memcpy(&bits, data, 8);
+    CheckFormatting(std::bit_cast<double>(bits));
+    // The same mantissa with a binary exponent of -12 to 55: around the writer's exact range.
+    const uint64_t exponent = 1023 - 12 + (bits >> 52) % 68;
+    CheckFormatting(std::bit_cast<double>((bits & 0x800FFFFFFFFFFFFFull) | (exponent << 52)));
+  }
   const QueryParams query = ParseQuery(text);
   for (const auto& [key, value] : query) CheckNumber(value);
   terrain::fuzz::Get("/v1/terrains/small/height", query);

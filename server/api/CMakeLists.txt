@@ -18,6 +18,7 @@ add_library(terrain_api STATIC
   points_parser.cc
   preview_handlers.cc
   service.cc
+  shortest_double.cc
   static_files.cc
   ${CMAKE_CURRENT_BINARY_DIR}/openapi_embed.cc
 )

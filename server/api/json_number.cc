@@ -1,5 +1,7 @@
 #include "api/json_number.h"
 
+#include "api/shortest_double.h"
+
 #include <algorithm>
 #include <bit>
 #include <charconv>
@@ -149,33 +151,30 @@ std::optional<double> ParseJsonNumber(std::string_view s) {
 }
 
 void AppendJsonNumber(std::string& out, double value) {
-  char buf[32];
-  const auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, value);
-  out.append(buf, ec == std::errc() ? size_t(ptr - buf) : 0);
+  char buf[kShortestDoubleRoom];
+  out.append(buf, size_t(WriteShortestDouble(buf, value) - buf));
 }
 
 namespace {
 
-// The longest shortest-round-trip double, "-2.2250738585072014e-308".
-constexpr size_t kMaxNumberChars = 24;
-
-// Writes `value` or null at `out`, which has room for kMaxNumberChars; returns the end.
+// Writes `value` or null at `out`, which has room for kShortestDoubleRoom; returns the end.
 char* WriteJsonNumberOrNull(char* out, double value) {
   if (!std::isfinite(value)) return static_cast<char*>(std::memcpy(out, "null", 4)) + 4;
-  const auto [end, error] = std::to_chars(out, out + kMaxNumberChars, value);
-  return error == std::errc() ? end : out;  // (never short of room: 24 is the longest)
+  return WriteShortestDouble(out, value);
 }
 
 }  // namespace
 
 void AppendJsonNumbersOrNull(std::string& out, std::span<const double> values) {
   // Chunks bound what resize() zero-fills beyond the text to one chunk's
-  // slack, which stays in cache; the text itself is written once.
+  // slack, which stays in cache; the text itself is written once. Each number
+  // takes a comma and at most kMaxShortestDoubleChars, and the last one needs
+  // kShortestDoubleRoom to be written.
   constexpr size_t kChunk = 256;
   size_t used = out.size();
   for (size_t begin = 0; begin < values.size(); begin += kChunk) {
     const size_t end = std::min(values.size(), begin + kChunk);
-    out.resize(used + (end - begin) * (kMaxNumberChars + 1));
+    out.resize(used + (end - begin) * (kMaxShortestDoubleChars + 1) + kShortestDoubleRoom);
     char* p = out.data() + used;
     for (size_t i = begin; i < end; ++i) {
       if (i) *p++ = ',';

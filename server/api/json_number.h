@@ -27,7 +27,8 @@ size_t JsonNumberLength(std::string_view text);
 std::optional<double> ParseJsonNumber(std::string_view text);
 
 // Appends the shortest decimal that parses back to exactly `value` (which
-// must be finite), e.g. 415, 0.1, 1e+300.
+// must be finite), e.g. 415, 0.1, 1e+300: what std::to_chars writes
+// (WriteShortestDouble in shortest_double.h).
 void AppendJsonNumber(std::string& out, double value);
 
 // Appends `value`, or `null` when it is NaN or infinite.

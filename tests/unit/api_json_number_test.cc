@@ -210,7 +210,7 @@ TEST(JsonNumber, FormatsIntegersWithoutAFractionAndNonFiniteAsNull) {
 
 // The chunked array writer against one AppendJsonNumberOrNull a value,
 // across chunk edges (256 values), after existing text, with NaN, infinities,
-// the longest doubles (24 characters) and random bit patterns.
+// the longest doubles (24 characters), random bit patterns and heights.
 TEST(JsonNumber, ArrayWriterWritesWhatOneNumberAtATimeWrites) {
   std::mt19937_64 rng(11);
   const double inf = std::numeric_limits<double>::infinity();
@@ -219,7 +219,10 @@ TEST(JsonNumber, ArrayWriterWritesWhatOneNumberAtATimeWrites) {
   for (size_t n : {size_t(0), size_t(1), size_t(2), size_t(255), size_t(256), size_t(257), size_t(513), size_t(2000)}) {
     std::vector<double> values(n);
     for (size_t i = 0; i < n; ++i) {
-      values[i] = i % 7 == 0 ? special[(i / 7) % special.size()] : std::bit_cast<double>(rng());
+      // Specials, random bit patterns (mostly huge or tiny), and heights (the exact path).
+      values[i] = i % 7 == 0   ? special[(i / 7) % special.size()]
+                  : i % 2 == 0 ? std::bit_cast<double>(rng())
+                               : double(int64_t(rng() % 2000000) - 1000000) / 97.0;
     }
     std::string expected = "{\"heights\":[";
     for (size_t i = 0; i < n; ++i) {

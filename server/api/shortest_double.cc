@@ -1,0 +1,222 @@
+#include "api/shortest_double.h"
+
+#include <bit>
+#include <charconv>
+#include <cstdint>
+#include <cstring>
+
+namespace terrain::api {
+
+namespace {
+
+using uint128 = unsigned __int128;
+
+constexpr uint64_t kPow10[] = {1ull,
+                               10ull,
+                               100ull,
+                               1000ull,
+                               10000ull,
+                               100000ull,
+                               1000000ull,
+                               10000000ull,
+                               100000000ull,
+                               1000000000ull,
+                               10000000000ull,
+                               100000000000ull,
+                               1000000000000ull,
+                               10000000000000ull,
+                               100000000000000ull,
+                               1000000000000000ull,
+                               10000000000000000ull,
+                               100000000000000000ull,
+                               1000000000000000000ull,
+                               10000000000000000000ull};
+
+constexpr char kDigitPairs[] =
+    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+    "8081828384858687888990919293949596979899";
+
+// Binary exponents (value in [2^E, 2^(E+1))) the exact path takes: from
+// 2^-9 (0.00195...) to below 2^53 (9.0e15), which holds every height a
+// terrain has. Below that, 10^k would not fit 64 bits.
+constexpr int kMinExponent = -9;
+constexpr int kMaxExponent = 52;
+
+// v / 2^shift, for shift in 2..63 and a quotient that fits 64 bits.
+uint64_t IntegerPart(uint128 v, int shift) {
+  return (uint64_t(v >> 64) << (64 - shift)) | (uint64_t(v) >> shift);
+}
+
+int DecimalLength(uint64_t v) {
+  const int guess = (std::bit_width(v) * 1233) >> 12;  // floor(log10(2) * bits)
+  return guess + (v >= kPow10[guess]);
+}
+
+// The eight decimal digits of v < 10^8 as eight ASCII bytes, the first in
+// the lowest-addressed byte: 4 + 4, then 2 + 2 + 2 + 2, then one a byte, each
+// step on every lane at once (multiplying by 10486 / 2^20 divides by 100 and
+// 103 / 2^10 by 10, exactly at these sizes).
+uint64_t EightDigitsAscii(uint32_t v) {
+  const uint64_t fours = (v / 10000) | (uint64_t(v % 10000) << 32);
+  const uint64_t hundreds = ((fours * 10486) >> 20) & 0x0000007F0000007Full;
+  const uint64_t pairs = hundreds | ((fours - 100 * hundreds) << 16);
+  const uint64_t tens = ((pairs * 103) >> 10) & 0x000F000F000F000Full;
+  return (tens | ((pairs - 10 * tens) << 8)) + 0x3030303030303030ull;
+}
+
+// A number's digits as text held in 64-bit words, the first character in
+// the lowest byte of the first word (little-endian memory order): 24 digits,
+// leading zeros included, then '0's. Read back eight characters at a time
+// from any offset by shifting, never through memory at that offset: a load
+// that straddles earlier narrower stores stalls on store forwarding.
+struct DigitText {
+  uint64_t words[7];  // the last only ever shifted out, but read
+
+  explicit DigitText(uint64_t digits) {
+    const uint64_t rest = digits / 100000000;
+    // digits < 2 10^17, so the first word holds two digits at most.
+    uint16_t pair;
+    std::memcpy(&pair, kDigitPairs + 2 * (rest / 100000000), 2);
+    words[0] = 0x0000303030303030ull | (uint64_t(pair) << 48);
+    words[1] = EightDigitsAscii(uint32_t(rest % 100000000));
+    words[2] = EightDigitsAscii(uint32_t(digits % 100000000));
+    words[3] = words[4] = words[5] = words[6] = 0x3030303030303030ull;
+  }
+
+  // Characters offset..offset+7 (offset <= 40).
+  uint64_t At(int offset) const {
+    const int word = offset >> 3, bits = (offset & 7) * 8;
+    return (words[word] >> bits) | ((words[word + 1] << 1) << (63 - bits));
+  }
+
+  // Stores characters offset..offset+23 (offset <= 24) at out, a word at a time (gathered
+  // in an array first, they would be reloaded 16 bytes at once and stall).
+  void Store24(char* out, int offset) const {
+    for (int i = 0; i < 24; i += 8) {
+      const uint64_t chunk = At(offset + i);
+      std::memcpy(out + i, &chunk, 8);
+    }
+  }
+};
+
+// digits * 10^exponent, in the notation std::to_chars picks. Whole words are
+// stored and later ones overwrite what earlier ones left past their place,
+// which is why the caller must leave kShortestDoubleRoom.
+char* WriteDecimal(char* out, uint64_t digits, int exponent) {
+  const int length = DecimalLength(digits);  // digits < 2 10^17: at most 18
+  const DigitText text(digits);
+  const int first = 24 - length;        // where the digits start in `text`
+  const int point = length + exponent;  // digits before the decimal point
+  const int scientific_length = length + (length > 1) + 4;  // d.ddde+XX: |point - 1| < 100 here
+  const int fixed_length = point >= length ? point : point > 0 ? length + 1 : length + 2 - point;
+  if (fixed_length <= scientific_length) {
+    if (point > 0 && point <= 7 && fixed_length >= 16) {
+      // A height's usual shape, "123.45678901234567", in two stores: the last
+      // 16 digits where they end, then the first eight characters (the
+      // integer part, the point, the first fraction digits) over their head.
+      std::memcpy(out + fixed_length - 16, &text.words[1], 8);  // (8 and 8: a 16-byte
+      std::memcpy(out + fixed_length - 8, &text.words[2], 8);   // load would stall)
+      const uint64_t head = text.At(first);  // the digits from the first on
+      const uint64_t before_point = (uint64_t(1) << (8 * point)) - 1;
+      const uint64_t word = (head & before_point) | (uint64_t('.') << (8 * point)) | ((head << 8) & ~(before_point << 8) & ~before_point);
+      std::memcpy(out, &word, 8);
+      return out + fixed_length;
+    }
+    if (point >= length) {  // an integer: its zeros come from the text's tail (point <= 16)
+      text.Store24(out, first);
+    } else if (point > 0) {
+      text.Store24(out, first);
+      out[point] = '.';
+      text.Store24(out + point + 1, first + point);
+    } else {
+      std::memcpy(out, "0.000000", 8);  // point >= -2 in this range
+      text.Store24(out + 2 - point, first);
+    }
+    return out + fixed_length;
+  }
+  out[0] = char('0' + ((digits / kPow10[length - 1]) % 10));
+  out[1] = '.';
+  text.Store24(out + 2, first + 1);
+  char* p = out + length + (length > 1);
+  const int written = point - 1;
+  *p++ = 'e';
+  *p++ = written < 0 ? '-' : '+';
+  const int magnitude = written < 0 ? -written : written;
+  std::memcpy(p, kDigitPairs + 2 * magnitude, 2);
+  return p + 2;
+}
+
+}  // namespace
+
+char* WriteShortestDouble(char* out, double value) {
+  const uint64_t bits = std::bit_cast<uint64_t>(value);
+  const int biased_exponent = int((bits >> 52) & 0x7ff);
+  const int exponent = biased_exponent - 1023;
+  // The digit words are laid out for little-endian memory (DigitText).
+  if (std::endian::native != std::endian::little || exponent < kMinExponent || exponent > kMaxExponent) {
+    return std::to_chars(out, out + kShortestDoubleRoom, value).ptr;
+  }
+  if (bits >> 63) *out++ = '-';
+  // The value is m * 2^(E-52). Everything below is exact integer arithmetic
+  // on 4 m 10^k / 2^shift, the factor 4 making the halfway points to the
+  // neighbouring doubles integers too. k puts the value in [10^16, 2 10^17),
+  // where the interval that rounds to it is at least 1.6 wide, so it always
+  // holds an integer, and 10^k < 2^64.
+  const uint64_t fraction = bits & ((uint64_t(1) << 52) - 1);
+  const uint64_t mantissa = fraction | (uint64_t(1) << 52);
+  const int shift = 54 - exponent;                    // 2..63
+  const int k = 16 - ((exponent * 78913) >> 18);      // 16 - floor(E log10 2)
+  const uint64_t scale = kPow10[k];
+  const uint128 mid = uint128(mantissa * 4) * scale;  // < 2^119
+  const uint128 upper = mid + 2 * uint128(scale);
+  // At a power of two the next double down is half as far as the next up.
+  const uint128 lower = mid - (fraction == 0 ? 1 : 2) * uint128(scale);
+  // Round-to-even parsing gives an even mantissa its halfway points too.
+  // (In this range the bounds, the lopsided interval at a power of two and
+  // the clamp below never change the answer, since the value itself is always
+  // shorter than anything near the bounds; they keep the arithmetic that of
+  // the general algorithm, which to_chars runs everywhere.)
+  const bool bounds_included = (mantissa & 1) == 0;
+  const uint64_t below_one = (uint64_t(1) << shift) - 1;
+
+  // The integers in the interval, then the widest power of ten that still
+  // has a multiple there: the fewest digits.
+  uint64_t high = IntegerPart(upper, shift);
+  if ((uint64_t(upper) & below_one) == 0 && !bounds_included) --high;
+  uint64_t low = IntegerPart(lower, shift);
+  if ((uint64_t(lower) & below_one) != 0 || !bounds_included) ++low;
+  const uint64_t whole = IntegerPart(mid, shift);
+  uint64_t digits = whole;  // whole / 10^dropped, kept by the loop (no division by a variable)
+  int dropped = 0;
+  // A step keeps a digit less while the interval still holds a multiple of
+  // ten. The first two without branches, as selects: where most values stop
+  // varies at random, and a mispredicted loop exit costs more than a step.
+  bool fits = true;
+  for (int step = 0; step < 2 || fits; ++step) {
+    const uint64_t next_high = high / 10, next_low = (low + 9) / 10;
+    fits = next_low <= next_high;
+    if (step >= 2 && !fits) break;
+    high = fits ? next_high : high;
+    low = fits ? next_low : low;
+    digits = fits ? digits / 10 : digits;
+    dropped += fits;
+  }
+
+  // Of those, the one closest to the value, ties to even: what was dropped,
+  // (rest + below / 2^shift) / unit, against one half.
+  const uint64_t unit = kPow10[dropped];
+  const int64_t rest_minus_half_twice = int64_t(2 * (whole - digits * unit)) - int64_t(unit);  // 2 rest - unit
+  const uint64_t below = uint64_t(mid) & below_one;
+  // 2 rest - unit + 2 below / 2^shift, where 2 below / 2^shift lies in [0, 2).
+  const uint64_t half_below = uint64_t(1) << (shift - 1);
+  // (& and |, not && and ||: the cases come at random, so branches would be mispredicted.)
+  const bool odd = digits & 1;
+  const bool round_up = (rest_minus_half_twice >= 1) | ((rest_minus_half_twice == 0) & ((below > 0) | odd)) |
+                        ((rest_minus_half_twice == -1) & ((below > half_below) | ((below == half_below) & odd)));
+  digits += round_up;
+  digits = digits < low ? low : digits > high ? high : digits;
+  return WriteDecimal(out, digits, dropped - k);
+}
+
+}  // namespace terrain::api
