@@ -159,6 +159,56 @@ TEST(ConnectionGuard, HandledRequestIsNotCutAndIdleAllowanceFollowsTheAnswer) {
   EXPECT_EQ(guard.counts().closed_slow_headers.load(), 0u);
 }
 
+// requests_in_progress counts a request from its headers to its answer, and
+// one whose connection ends before an answer is written (the worker gave up
+// on it) is counted out when the connection finishes, or the gauge, and with
+// it the batch splitting that needs it at 0 or 1, would stay off for good.
+TEST(ConnectionGuard, RequestsInProgressCountsToTheAnswerOrTheConnectionsEnd) {
+  ConnectionGuard guard(Short(2));
+  auto in_progress = [&] { return guard.counts().requests_in_progress.load(); };
+  Pair answered, abandoned;
+  std::promise<void> answered_headers, abandoned_headers;
+  std::promise<void> answer_now, abandon_now;
+  std::promise<void> answered_done, abandoned_done;
+  guard.Admit(answered.server, [&, fd = answered.server] {
+    ReadHeaders(fd);
+    ConnectionGuard::OnRequestHeaders();
+    answered_headers.set_value();
+    answer_now.get_future().wait();
+    send(fd, "ok", 2, MSG_NOSIGNAL);
+    ConnectionGuard::OnResponseWritten();
+    answered_done.set_value();
+    ReadHeaders(fd);  // idle keep-alive until the client closes
+    close(fd);
+  });
+  guard.Admit(abandoned.server, [&, fd = abandoned.server] {
+    ReadHeaders(fd);
+    ConnectionGuard::OnRequestHeaders();
+    abandoned_headers.set_value();
+    abandon_now.get_future().wait();
+    close(fd);  // no answer, no OnResponseWritten
+    abandoned_done.set_value();
+  });
+  EXPECT_EQ(in_progress(), 0);
+  ASSERT_EQ(send(answered.client, "1\n\n", 3, 0), 3);
+  ASSERT_EQ(answered_headers.get_future().wait_for(2s), std::future_status::ready);
+  EXPECT_EQ(in_progress(), 1);
+  ASSERT_EQ(send(abandoned.client, "1\n\n", 3, 0), 3);
+  ASSERT_EQ(abandoned_headers.get_future().wait_for(2s), std::future_status::ready);
+  EXPECT_EQ(in_progress(), 2);
+
+  answer_now.set_value();
+  ASSERT_EQ(answered_done.get_future().wait_for(2s), std::future_status::ready);
+  EXPECT_EQ(in_progress(), 1) << "an answered request still counted";
+
+  abandon_now.set_value();
+  ASSERT_EQ(abandoned_done.get_future().wait_for(2s), std::future_status::ready);
+  // Finish() runs on the worker right after `serve` returns.
+  const auto deadline = Clock::now() + 2s;
+  while (in_progress() != 0 && Clock::now() < deadline) std::this_thread::sleep_for(5ms);
+  EXPECT_EQ(in_progress(), 0) << "a request whose connection ended without an answer still counted";
+}
+
 TEST(ConnectionGuard, ShutdownClosesWaitingAndIdleAndFinishesInFlight) {
   ConnectionGuard::Limits limits = Short(4);
   limits.first_byte = limits.headers = limits.keep_alive = 60s;  // only the stop closes anything
