@@ -2,6 +2,7 @@
 // docs/reliability.md) found: each failing input, minimized, replayed here
 // in the normal suite. Under the asan preset these also catch the sanitizer
 // reports the fuzzers saw (UndefinedBehaviorSanitizer runs there).
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -59,6 +60,19 @@ TEST(FuzzRegression, EmptyMisalignedBinaryBodyIsNoPoints) {
   const auto error = ViewPointsBinary(std::string_view(buffer + 1, 0), 16, scratch, &points);
   EXPECT_FALSE(error.has_value());
   EXPECT_TRUE(points.empty());
+}
+
+// fuzz_query_number (std::to_chars as the reference), input "1e14": the
+// answer writer read one word past its digit text when writing a one-digit
+// number in scientific notation (1e+14). The word was shifted out, so the
+// text was right, but the read was undefined behaviour.
+TEST(FuzzRegression, OneDigitScientificAnswerStaysInsideTheDigitText) {
+  for (const double v : {1e14, 1e15, 2e15, 9e15, -3e14}) {
+    std::string out;
+    AppendJsonNumber(out, v);
+    char standard[32];
+    EXPECT_EQ(out, std::string(standard, std::to_chars(standard, standard + sizeof standard, v).ptr));
+  }
 }
 
 // fuzz_points_json (nlohmann::json as the reference): a trailing comma in a
