@@ -39,7 +39,8 @@ constexpr char kDigitPairs[] =
 
 // Binary exponents (value in [2^E, 2^(E+1))) the exact path takes: from
 // 2^-9 (0.00195...) to below 2^53 (9.0e15), which holds every height a
-// terrain has. Below that, 10^k would not fit 64 bits.
+// terrain has. Below that, 10^k would not fit 64 bits; from 2^53 on, the
+// scale would drop below one (shift <= 1, k <= 0).
 constexpr int kMinExponent = -9;
 constexpr int kMaxExponent = 52;
 
@@ -54,7 +55,7 @@ int DecimalLength(uint64_t v) {
 }
 
 // The eight decimal digits of v < 10^8 as eight ASCII bytes, the first in
-// the lowest-addressed byte: 4 + 4, then 2 + 2 + 2 + 2, then one a byte, each
+// the lowest-order byte (stored first in little-endian memory): 4 + 4, then 2 + 2 + 2 + 2, then one a byte, each
 // step on every lane at once (multiplying by 10486 / 2^20 divides by 100 and
 // 103 / 2^10 by 10, exactly at these sizes).
 uint64_t EightDigitsAscii(uint32_t v) {
@@ -104,7 +105,7 @@ struct DigitText {
 // stored and later ones overwrite what earlier ones left past their place,
 // which is why the caller must leave kShortestDoubleRoom.
 char* WriteDecimal(char* out, uint64_t digits, int exponent) {
-  const int length = DecimalLength(digits);  // digits < 2 10^17: at most 18
+  const int length = DecimalLength(digits);  // at most 17: above 10^17 a digit is always dropped
   const DigitText text(digits);
   const int first = 24 - length;        // where the digits start in `text`
   const int point = length + exponent;  // digits before the decimal point
@@ -154,7 +155,10 @@ char* WriteShortestDouble(char* out, double value) {
   const int biased_exponent = int((bits >> 52) & 0x7ff);
   const int exponent = biased_exponent - 1023;
   // The digit words are laid out for little-endian memory (DigitText).
-  if (std::endian::native != std::endian::little || exponent < kMinExponent || exponent > kMaxExponent) {
+  if constexpr (std::endian::native != std::endian::little) {
+    return std::to_chars(out, out + kShortestDoubleRoom, value).ptr;
+  }
+  if (exponent < kMinExponent || exponent > kMaxExponent) {
     return std::to_chars(out, out + kShortestDoubleRoom, value).ptr;
   }
   if (bits >> 63) *out++ = '-';
@@ -173,10 +177,12 @@ char* WriteShortestDouble(char* out, double value) {
   // At a power of two the next double down is half as far as the next up.
   const uint128 lower = mid - (fraction == 0 ? 1 : 2) * uint128(scale);
   // Round-to-even parsing gives an even mantissa its halfway points too.
-  // (In this range the bounds, the lopsided interval at a power of two and
-  // the clamp below never change the answer, since the value itself is always
-  // shorter than anything near the bounds; they keep the arithmetic that of
-  // the general algorithm, which to_chars runs everywhere.)
+  // (In this range the inclusion of the bounds, the lopsided interval at a
+  // power of two and the clamp below never change the answer: below 2^52 the
+  // bounds are never integers at this scale; at E = 52 they end in 5 while a
+  // digit is always dropped; and a power of two here has an exact decimal of
+  // at most 16 digits, farther than the wider half-interval from any shorter
+  // one. They keep the arithmetic that of the general algorithm.)
   const bool bounds_included = (mantissa & 1) == 0;
   const uint64_t below_one = (uint64_t(1) << shift) - 1;
 
@@ -206,14 +212,14 @@ char* WriteShortestDouble(char* out, double value) {
   // Of those, the one closest to the value, ties to even: what was dropped,
   // (rest + below / 2^shift) / unit, against one half.
   const uint64_t unit = kPow10[dropped];
-  const int64_t rest_minus_half_twice = int64_t(2 * (whole - digits * unit)) - int64_t(unit);  // 2 rest - unit
+  const int64_t twice_rest_minus_unit = int64_t(2 * (whole - digits * unit)) - int64_t(unit);
   const uint64_t below = uint64_t(mid) & below_one;
   // 2 rest - unit + 2 below / 2^shift, where 2 below / 2^shift lies in [0, 2).
   const uint64_t half_below = uint64_t(1) << (shift - 1);
   // (& and |, not && and ||: the cases come at random, so branches would be mispredicted.)
   const bool odd = digits & 1;
-  const bool round_up = (rest_minus_half_twice >= 1) | ((rest_minus_half_twice == 0) & ((below > 0) | odd)) |
-                        ((rest_minus_half_twice == -1) & ((below > half_below) | ((below == half_below) & odd)));
+  const bool round_up = (twice_rest_minus_unit >= 1) | ((twice_rest_minus_unit == 0) & ((below > 0) | odd)) |
+                        ((twice_rest_minus_unit == -1) & ((below > half_below) | ((below == half_below) & odd)));
   digits += round_up;
   digits = digits < low ? low : digits > high ? high : digits;
   return WriteDecimal(out, digits, dropped - k);

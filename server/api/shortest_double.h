@@ -1,6 +1,6 @@
 // The shortest decimal that parses back to a double, written the way
-// std::to_chars(first, last, value) writes it, byte for byte, but about
-// three times as fast for the values heights take.
+// std::to_chars(first, last, value) writes it, byte for byte, and 1.1-1.25x
+// as fast on the values heights take (docs/performance.md).
 #pragma once
 
 namespace terrain::api {

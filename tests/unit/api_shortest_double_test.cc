@@ -60,7 +60,7 @@ double WithExponent(std::mt19937_64& rng, int exponent) {
 }
 
 TEST(ShortestDouble, MatchesToCharsOnRandomBitsInAndAroundTheExactRange) {
-  // The exact path takes binary exponents -9 to 51; a few on each side go to to_chars.
+  // The exact path takes binary exponents -9 to 52; a few on each side go to to_chars.
   std::mt19937_64 rng(1);
   Mismatches mismatches;
   for (int exponent = -14; exponent <= 56; ++exponent) {
