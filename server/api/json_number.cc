@@ -38,6 +38,13 @@ constexpr double kExactPowersOfTen[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,
 
 constexpr uint64_t kPowersOfTen[] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000};
 
+using uint128_t = unsigned __int128;
+
+int CountTrailingZeros128(uint128_t v) {  // v != 0
+  const uint64_t low = uint64_t(v);
+  return low ? std::countr_zero(low) : 64 + std::countr_zero(uint64_t(v >> 64));
+}
+
 // The value of eight decimal digits held one a byte (0-9, the first digit in
 // the lowest byte, as a little-endian load of the text minus '0' gives them):
 // the SWAR reduction of Lemire's fast_float (parse_eight_digits_unrolled).
@@ -75,6 +82,48 @@ uint32_t EightDigits(uint64_t v) {
   }
 }
 
+// The high bit of each byte of `value` (text XOR '0' a byte) that is not a digit.
+uint64_t NonDigitBytes(uint64_t value) {
+  return (((value & 0x7F7F7F7F7F7F7F7Full) + 0x7676767676767676ull) | value) & 0x8080808080808080ull;
+}
+
+// The form coordinates come in, 1-7 integer digits, a point, 1-8 fraction
+// digits and no exponent ("-14304.125"), read from one 16-byte window at p
+// (past the sign) with both digit runs found by one mask. Returns the length
+// from p, or 0 when the text is anything else, which the general scan then
+// reads. At most 15 digits, so the mantissa is below 2^53 and the value is
+// the general scan's exactly (the same Clinger step).
+size_t ParseCommonDecimal(const char* p, bool negative, double* out) {
+  uint64_t low, high;  // the caller guarantees 16 readable bytes
+  std::memcpy(&low, p, 8);
+  std::memcpy(&high, p + 8, 8);
+  if constexpr (std::endian::native == std::endian::big) {
+    low = __builtin_bswap64(low);
+    high = __builtin_bswap64(high);
+  }
+  const uint64_t low_digits = low ^ 0x3030303030303030ull, high_digits = high ^ 0x3030303030303030ull;
+  const uint64_t low_stops = NonDigitBytes(low_digits);
+  if (low_stops == 0) return 0;  // eight or more integer digits: the general scan
+  const unsigned integer_length = unsigned(std::countr_zero(low_stops)) / 8;
+  if (integer_length == 0 || p[integer_length] != '.' || (p[0] == '0' && integer_length > 1)) return 0;
+  // The first stop after the point, over both words.
+  const unsigned fraction_start = integer_length + 1;  // 2..8
+  const uint128_t stops = (uint128_t(NonDigitBytes(high_digits)) << 64) | low_stops;
+  const uint128_t after_point = stops >> (8 * fraction_start);
+  if (after_point == 0) return 0;
+  const unsigned fraction_length = unsigned(CountTrailingZeros128(after_point)) / 8;
+  if (fraction_length == 0 || fraction_length > 8) return 0;
+  const unsigned length = fraction_start + fraction_length;  // the stop's place: <= 15
+  if (p[length] == 'e' || p[length] == 'E') return 0;
+  const uint128_t digits = (uint128_t(high_digits) << 64) | low_digits;
+  const uint64_t fraction_word = uint64_t(digits >> (8 * fraction_start));
+  const uint64_t mantissa = uint64_t(EightDigits(low_digits << (64 - 8 * integer_length))) * kPowersOfTen[fraction_length] +
+                            EightDigits(fraction_word << (64 - 8 * fraction_length));
+  const double v = double(mantissa) / kExactPowersOfTen[fraction_length];
+  *out = std::bit_cast<double>(std::bit_cast<uint64_t>(v) | (uint64_t(negative) << 63));
+  return length;
+}
+
 }  // namespace
 
 size_t ParseJsonNumberPrefix(std::string_view s, double* out) {
@@ -88,6 +137,9 @@ size_t ParseJsonNumberPrefix(std::string_view s, double* out) {
   const char* p = begin;
   const bool negative = p < end && *p == '-';
   if (negative) ++p;
+  if (end - p >= 16) {
+    if (const size_t length = ParseCommonDecimal(p, negative, out)) return size_t(p - begin) + length;
+  }
   if (p >= end) return 0;
   uint64_t mantissa = 0;
   size_t digits = 0;          // integer and fraction digits, leading zeros included

@@ -93,9 +93,14 @@ TEST(JsonNumber, FastPathAgreesWithFromCharsOnTypicalCoordinates) {
     const auto got = ParseJsonNumber(text);
     ASSERT_TRUE(got.has_value()) << text;
     ASSERT_EQ(*got, want) << text;
+    // The same number inside a body, with room after it for the window.
+    double in_body = 0;
+    ASSERT_EQ(ParseJsonNumberPrefix(text + ",0000000000000000]", &in_body), text.size()) << text;
+    ASSERT_EQ(std::bit_cast<uint64_t>(in_body), std::bit_cast<uint64_t>(want)) << text;
   }
   for (const char* text : {"0.1", "0.001", "123.456e-2", "0.1e1", "9007199254740993", "1e22", "1e23", "4.35",
-                           "-14304.5", "36.5872", "-84.1278", "0.30000000000000004", "1000000.0000001"}) {
+                           "-14304.5", "36.5872", "-84.1278", "0.30000000000000004", "1000000.0000001",
+                           "1234567.12345678", "-0.5", "0.00000001"}) {
     double want = 0;
     std::from_chars(text, text + std::strlen(text), want);
     EXPECT_EQ(*ParseJsonNumber(text), want) << text;
@@ -172,6 +177,10 @@ TEST(JsonNumber, DigitRunsOfEveryLengthEndWhereTheGrammarSays) {
         }
         text += ender;
         checked += MatchesTheReferences(text);
+        // With 16 bytes or more after the sign the common form "ddd.ddd" is
+        // read from one window (ParseCommonDecimal): the same again, padded.
+        checked += MatchesTheReferences(text + "]]]]]]]]]]]]]]]]");
+        checked += MatchesTheReferences(text + "1111111111111111");
         if (::testing::Test::HasFailure()) return;
       }
     }
@@ -190,6 +199,7 @@ TEST(JsonNumber, RandomTextParsesAsTheGrammarSays) {
     const int n = 1 + int(rng() % 30);
     for (int k = 0; k < n; ++k) text += alphabet[rng() % alphabet.size()];
     numbers += MatchesTheReferences(text);
+    numbers += MatchesTheReferences(text + ",000000000000000");  // room for the 16-byte window
     if (::testing::Test::HasFailure()) return;
   }
   EXPECT_GT(numbers, 30000);
