@@ -55,6 +55,12 @@ uint32_t EightDigits(uint64_t v) {
   return uint32_t(v);
 }
 
+// The high bit of each byte of `value` (text XOR '0' a byte) that is not a digit
+// (no carry crosses a byte).
+uint64_t NonDigitBytes(uint64_t value) {
+  return (((value & 0x7F7F7F7F7F7F7F7Full) + 0x7676767676767676ull) | value) & 0x8080808080808080ull;
+}
+
 // The length of the run of ASCII digits at p (before end), folded into
 // *mantissa (modulo 2^64: callers use it only for runs of 19 digits in all).
 // Eight bytes a step, without a branch per character: a digit run of a
@@ -71,20 +77,13 @@ uint32_t EightDigits(uint64_t v) {
     }
     if constexpr (std::endian::native == std::endian::big) word = __builtin_bswap64(word);
     const uint64_t value = word ^ 0x3030303030303030ull;  // a digit byte becomes 0-9
-    // High bit of each byte that is not 0-9 (no carry crosses a byte).
-    const uint64_t not_digit =
-        (((value & 0x7F7F7F7F7F7F7F7Full) + 0x7676767676767676ull) | value) & 0x8080808080808080ull;
+    const uint64_t not_digit = NonDigitBytes(value);
     const size_t k = not_digit ? size_t(std::countr_zero(not_digit)) / 8 : 8;
     if (k > 0) *mantissa = *mantissa * kPowersOfTen[k] + EightDigits(value << (64 - 8 * k));
     run += k;
     p += k;
     if (k < 8) return run;
   }
-}
-
-// The high bit of each byte of `value` (text XOR '0' a byte) that is not a digit.
-uint64_t NonDigitBytes(uint64_t value) {
-  return (((value & 0x7F7F7F7F7F7F7F7Full) + 0x7676767676767676ull) | value) & 0x8080808080808080ull;
 }
 
 // The form coordinates come in, 1-7 integer digits, a point, 1-8 fraction
