@@ -87,11 +87,11 @@ uint64_t NonDigitBytes(uint64_t value) {
 }
 
 // The form coordinates come in, 1-7 integer digits, a point, 1-8 fraction
-// digits and no exponent ("-14304.125"), read from one 16-byte window at p
-// (past the sign) with both digit runs found by one mask. Returns the length
-// from p, or 0 when the text is anything else, which the general scan then
-// reads. At most 15 digits, so the mantissa is below 2^53 and the value is
-// the general scan's exactly (the same Clinger step).
+// digits and no exponent ("-14304.125"), with the byte that ends it inside
+// one 16-byte window at p (past the sign): both digit runs found by one mask.
+// Returns the length from p, or 0 when the text is anything else, which the
+// general scan then reads. At most 14 digits, so the mantissa is below 2^53
+// and the value is the general scan's exactly (the same Clinger step).
 size_t ParseCommonDecimal(const char* p, bool negative, double* out) {
   uint64_t low, high;  // the caller guarantees 16 readable bytes
   std::memcpy(&low, p, 8);
@@ -112,7 +112,7 @@ size_t ParseCommonDecimal(const char* p, bool negative, double* out) {
   if (after_point == 0) return 0;
   const unsigned fraction_length = unsigned(CountTrailingZeros128(after_point)) / 8;
   if (fraction_length == 0 || fraction_length > 8) return 0;
-  const unsigned length = fraction_start + fraction_length;  // the stop's place: <= 15
+  const unsigned length = fraction_start + fraction_length;  // the stop's place: <= 15, so <= 14 digits
   if (p[length] == 'e' || p[length] == 'E') return 0;
   const uint128_t digits = (uint128_t(high_digits) << 64) | low_digits;
   const uint64_t fraction_word = uint64_t(digits >> (8 * fraction_start));

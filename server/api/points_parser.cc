@@ -321,8 +321,8 @@ class Scanner {
   }
 
   // "[x,z]" with no spaces, the form clients write, at i_: PairPoint's steps
-  // without its calls and space skipping (the whole parser runs 12 % fewer
-  // instructions). Takes the pair only when every step succeeds; else it
+  // without the space skipping and the Number wrapper (the whole parser runs
+  // 12 % fewer instructions). Takes the pair only when every step succeeds; else it
   // leaves i_ alone and PairPoint decides, errors included.
   bool CompactPair() {
     const char* const end = s_.data() + s_.size();

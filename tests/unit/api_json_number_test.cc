@@ -80,9 +80,11 @@ TEST(JsonNumber, FastPathAgreesWithFromCharsOnTypicalCoordinates) {
     std::string text = flag(rng) == 0 ? "-" : "";
     const int n = digits(rng);
     const int dot = point(rng);
+    const bool zero_point = flag(rng) == 2;  // "0.ddd": the one integer part that may start with 0
+    if (zero_point) text += "0.";
     for (int k = 0; k < n; ++k) {
-      if (k == dot && k > 0) text += '.';
-      text += char('0' + (k == 0 && n > 1 ? 1 + rng() % 9 : rng() % 10));
+      if (k == dot && k > 0 && !zero_point) text += '.';
+      text += char('0' + (k == 0 && n > 1 && !zero_point ? 1 + rng() % 9 : rng() % 10));
     }
     if (flag(rng) == 1) {
       text += 'e';
@@ -104,6 +106,9 @@ TEST(JsonNumber, FastPathAgreesWithFromCharsOnTypicalCoordinates) {
     double want = 0;
     std::from_chars(text, text + std::strlen(text), want);
     EXPECT_EQ(*ParseJsonNumber(text), want) << text;
+    double in_body = 0;  // with room for the 16-byte window after it
+    EXPECT_EQ(ParseJsonNumberPrefix(std::string(text) + ",0000000000000000]", &in_body), std::strlen(text)) << text;
+    EXPECT_EQ(std::bit_cast<uint64_t>(in_body), std::bit_cast<uint64_t>(want)) << text;
   }
 }
 

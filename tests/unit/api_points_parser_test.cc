@@ -170,6 +170,53 @@ TEST(PointsJson, RandomBodiesRoundTripThroughTheFormatter) {
   EXPECT_EQ(std::memcmp(got.data(), want.data(), want.size() * sizeof(Point2)), 0);
 }
 
+// A pair written without spaces is read in one step (CompactPair); with a
+// space after its '[' it takes the general steps. Both must give the same
+// points, or the same error but for the byte offsets the spaces move, on
+// well-formed and malformed compact pairs alike.
+TEST(PointsJson, CompactPairsParseAsTheGeneralStepsDo) {
+  const std::vector<std::string> pairs = {
+      "[1,2]", "[-1.5,2.25]", "[0.5,-0.125]", "[-14304.125,14800.5]", "[1234567.1234567,2]", "[0,0]", "[-0,-0]",
+      "[1e5,2]", "[1.5E-3,2]", "[1,2e+7]", "[00.5,1]", "[01,2]", "[1.,2]", "[.5,1]", "[-,1]", "[1,2,3]", "[1,]",
+      "[1]", "[,2]", "[]", "[1,2", "[1 ,2]", "[1, 2]", "[\"1\",2]", "[1,\"2\"]", "[true,1]", "[1,null]",
+      "[1.5.5,2]", "[1,2.]", "[1,-]", "[12345678.5,1]", "[1.123456789,2]", "[1,2]]", "[1,2}", "[[1,2],3]"};
+  std::mt19937_64 rng(13);
+  int compared = 0;
+  for (int i = 0; i < 4000; ++i) {
+    std::string compact = "{\"points\":[";
+    const int n = 1 + int(rng() % 4);
+    for (int k = 0; k < n; ++k) {
+      if (k) compact += ',';
+      compact += pairs[rng() % pairs.size()];
+    }
+    compact += rng() % 8 ? "]}" : "";  // now and then the body ends early
+    if (rng() % 2) compact += std::string(16, ' ');  // room for the number window, or not
+    std::string spaced;
+    for (char c : compact) {
+      spaced += c;
+      if (c == '[' && spaced.size() > 12) spaced += ' ';  // after the points array's own '['
+    }
+    std::vector<Point2> a, b;
+    const auto ea = ParsePointsJson(compact, kNoLimit, a, nullptr);
+    const auto eb = ParsePointsJson(spaced, kNoLimit, b, nullptr);
+    ASSERT_EQ(bool(ea), bool(eb)) << compact << "\n" << spaced;
+    if (ea) {
+      const auto without_offsets = [](std::string m) {
+        const size_t at = m.find(" at byte ");
+        if (at != std::string::npos) m.erase(at, m.find(':', at) - at);
+        return m;
+      };
+      EXPECT_EQ(ea->code, eb->code) << compact;
+      EXPECT_EQ(without_offsets(ea->message), without_offsets(eb->message)) << compact;
+      continue;
+    }
+    ++compared;
+    ASSERT_EQ(a.size(), b.size()) << compact;
+    EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(Point2)), 0) << compact;
+  }
+  EXPECT_GT(compared, 100);
+}
+
 // ---- Parsing in parts: every answer, points or error, is the sequential one.
 
 // A body of `n` random pairs, in a random layout of spaces.
