@@ -116,8 +116,9 @@ size_t ParseCommonDecimal(const char* p, bool negative, double* out) {
   if (p[length] == 'e' || p[length] == 'E') return 0;
   const uint128_t digits = (uint128_t(high_digits) << 64) | low_digits;
   const uint64_t fraction_word = uint64_t(digits >> (8 * fraction_start));
-  const uint64_t mantissa = uint64_t(EightDigits(low_digits << (64 - 8 * integer_length))) * kPowersOfTen[fraction_length] +
-                            EightDigits(fraction_word << (64 - 8 * fraction_length));
+  const uint64_t integer_part = EightDigits(low_digits << (64 - 8 * integer_length));
+  const uint64_t mantissa =
+      integer_part * kPowersOfTen[fraction_length] + EightDigits(fraction_word << (64 - 8 * fraction_length));
   const double v = double(mantissa) / kExactPowersOfTen[fraction_length];
   *out = std::bit_cast<double>(std::bit_cast<uint64_t>(v) | (uint64_t(negative) << 63));
   return length;

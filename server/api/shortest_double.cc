@@ -55,9 +55,10 @@ int DecimalLength(uint64_t v) {
 }
 
 // The eight decimal digits of v < 10^8 as eight ASCII bytes, the first in
-// the lowest-order byte (stored first in little-endian memory): 4 + 4, then 2 + 2 + 2 + 2, then one a byte, each
-// step on every lane at once (multiplying by 10486 / 2^20 divides by 100 and
-// 103 / 2^10 by 10, exactly at these sizes).
+// the lowest-order byte (stored first in little-endian memory): 4 + 4, then
+// 2 + 2 + 2 + 2, then one a byte, each step on every lane at once
+// (multiplying by 10486 / 2^20 divides by 100 and 103 / 2^10 by 10, exactly
+// at these sizes).
 uint64_t EightDigitsAscii(uint32_t v) {
   const uint64_t fours = (v / 10000) | (uint64_t(v % 10000) << 32);
   const uint64_t hundreds = ((fours * 10486) >> 20) & 0x0000007F0000007Full;
@@ -91,8 +92,9 @@ struct DigitText {
     return (words[word] >> bits) | ((words[word + 1] << 1) << (63 - bits));
   }
 
-  // Stores characters offset..offset+23 (offset <= 24) at out, a word at a time (gathered
-  // in an array first, they would be reloaded 16 bytes at once and stall).
+  // Stores characters offset..offset+23 (offset <= 24) at out, a word at a
+  // time (gathered in an array first, they would be reloaded 16 bytes at
+  // once and stall).
   void Store24(char* out, int offset) const {
     for (int i = 0; i < 24; i += 8) {
       const uint64_t chunk = At(offset + i);
@@ -120,7 +122,8 @@ char* WriteDecimal(char* out, uint64_t digits, int exponent) {
       std::memcpy(out + fixed_length - 8, &text.words[2], 8);   // load would stall)
       const uint64_t head = text.At(first);  // the digits from the first on
       const uint64_t before_point = (uint64_t(1) << (8 * point)) - 1;
-      const uint64_t word = (head & before_point) | (uint64_t('.') << (8 * point)) | ((head << 8) & ~(before_point << 8) & ~before_point);
+      const uint64_t after_point = ~((before_point << 8) | 0xFF);  // bytes point + 1 on
+      const uint64_t word = (head & before_point) | (uint64_t('.') << (8 * point)) | ((head << 8) & after_point);
       std::memcpy(out, &word, 8);
       return out + fixed_length;
     }
