@@ -11,8 +11,9 @@ docker/nginx/nginx.conf, in front of three real terrain-server processes serving
   ones this test writes next to the symlink.
 - Checked: requests spread over the three replicas (each replica's own /metrics); one replica
   SIGKILLed while 8 threads send single GETs and POST batches (JSON and binary) through nginx
-  loses no request and every answer is the right one; the replica restarted on the same port
-  gets traffic again.
+  loses no request and every answer is the right one, except an answer the replica was killed
+  in the middle of writing (nginx has passed its header on and cannot retry it: allowed only
+  in the second after the kill); the replica restarted on the same port gets traffic again.
 
 Every wait is bounded; every process started here is stopped at the end (ctest TIMEOUT 240).
 """
@@ -325,6 +326,9 @@ class Load:
         self.lock = threading.Lock()
         self.ok = {"get": 0, "json": 0, "binary": 0}
         self.failures: list[str] = []
+        # Answers cut short after their header had been passed on (monotonic time, what): the
+        # one loss nginx cannot retry (docker/nginx/nginx.conf), allowed only at the kill.
+        self.cut: list[tuple[float, str]] = []
 
     def fail(self, what: str) -> None:
         with self.lock:
@@ -363,6 +367,9 @@ class Load:
                             self.ok[kind] += 1
                     else:
                         self.fail(f"{kind} point {i}: HTTP {r.status_code} {r.text[:200]!r}")
+                except requests.exceptions.ChunkedEncodingError as e:
+                    with self.lock:
+                        self.cut.append((time.monotonic(), f"{kind} point {i}: {e}"))
                 except Exception as e:   # noqa: BLE001 - every failure counts, whatever its kind
                     self.fail(f"{kind} point {i}: {type(e).__name__}: {e}")
 
@@ -379,6 +386,7 @@ def test_replica_killed_under_load_loses_no_request(group, reference):
     try:
         time.sleep(KILL_AT)
         killed_at_ok = sum(load.ok.values())
+        killed_at = time.monotonic()
         victim.kill()
         time.sleep(max(0.0, RESTART_AT - (time.monotonic() - t0)))
         victim.start()      # same port again
@@ -401,6 +409,12 @@ def test_replica_killed_under_load_loses_no_request(group, reference):
           f"restarted replica answered {after_restart} height requests; "
           f"nginx logged {retried} failed attempts on the killed replica")
     assert load.failures == [], "\n".join(load.failures[:20])
+    # A replica SIGKILLed between writing an answer's header and its body cuts that answer short
+    # (seen in 1 of about 17 runs, under ASan); nginx has passed the header on and cannot retry.
+    # So cut answers are allowed only in the second after the kill, and at most one a thread.
+    print(f"answers cut short: {len(load.cut)}", [what for _, what in load.cut][:3])
+    assert all(killed_at <= at <= killed_at + 1.0 for at, _ in load.cut), load.cut
+    assert len(load.cut) <= LOAD_THREADS, load.cut
     assert min(load.ok.values()) > 0 and total >= 200, load.ok     # the load really ran
     assert restarted_at_ok - killed_at_ok > 0, "no request succeeded while the replica was down"
     assert retried > 0, "nginx never saw the killed replica fail: the kill was not under load"
