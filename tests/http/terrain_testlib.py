@@ -392,11 +392,12 @@ class ServerStartError(RuntimeError):
 class Server:
     """One terrain-server on 127.0.0.1 with --port 0; stderr goes to a file."""
 
-    def __init__(self, args, start_timeout=30.0, cwd=None):
+    def __init__(self, args, start_timeout=30.0, cwd=None, env=None):
         self.args = [server_binary(), "--host", "127.0.0.1", "--port", "0", *map(str, args)]
         self.stderr_file = tempfile.NamedTemporaryFile(prefix="terrain-server-", suffix=".log", delete=False)
         self.proc = subprocess.Popen(self.args, stdout=subprocess.PIPE, stderr=self.stderr_file,
-                                     stdin=subprocess.DEVNULL, cwd=cwd)
+                                     stdin=subprocess.DEVNULL, cwd=cwd,
+                                     env=None if env is None else {**os.environ, **env})
         try:
             line = self._first_line(start_timeout)
         except Exception:

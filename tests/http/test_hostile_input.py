@@ -5,6 +5,7 @@ resident memory checked flat."""
 from __future__ import annotations
 
 import json
+import os
 import socket
 import time
 from dataclasses import dataclass, field
@@ -212,18 +213,70 @@ def test_bad_input(hostile_server, case):
 
 
 
-@pytest.mark.skipif(tl.server_is_sanitized(), reason="RSS includes sanitizer shadow memory and ASan's quarantine")
-def test_memory_stays_flat_under_the_matrix(hostile_server):
-    pid = hostile_server.proc.pid
+# What the server keeps, measured under two glibc tunables that make the heap
+# count exact. The heap in use (mallinfo2, in /metrics) counts live
+# allocations, but glibc counts chunks parked in its per-thread caches as in
+# use, and those fill as the workers meet new sizes (tens of KiB here, slowly):
+# tcache_count=0 turns the caches off. A fixed mmap threshold keeps glibc from
+# raising it after the first large free, which leaves 1 MB bodies cached in
+# as many workers' arenas as scheduling decides. RSS stays the coarse check:
+# an arena's top is trimmed or not depending on which block was freed last
+# (2.3 MB either way here, in each arena), and that is what failed a CI run.
+EXACT_MALLOC = {"GLIBC_TUNABLES": "glibc.malloc.mmap_threshold=131072:glibc.malloc.tcache_count=0"}
+METRICS = Case("metrics", "GET", "/metrics", status=200, code="")
+
+
+@pytest.fixture(scope="module")
+def measured_server(terrains):
+    server = tl.Server(["--max-points", MAX_POINTS, "--max-body-mb", MAX_BODY_MB, "--threads", 4,
+                        "--no-access-log", terrains["rand"].manifest_path], env=EXACT_MALLOC)
+    yield server
+    server.cleanup()
+
+
+@dataclass
+class Kept:
+    heap_bytes: int
+    resident_kib: int
+    threads: int
+    open_files: int
+
+
+def settled_usage(server) -> Kept:
+    """What the server holds, each the least of three readings 20 ms apart:
+    a worker may still be freeing the last answer, or closing its socket."""
+    readings = []
+    for _ in range(3):
+        time.sleep(0.02)
+        status, _, body = send(server, METRICS)
+        assert status == 200
+        line = next(ln for ln in body.decode().splitlines() if ln.startswith("terrain_heap_bytes_in_use "))
+        pid = server.proc.pid
+        with open(f"/proc/{pid}/status") as f:
+            threads = next(int(ln.split()[1]) for ln in f if ln.startswith("Threads:"))
+        readings.append(Kept(int(line.split()[1]), tl.resident_kib(pid), threads,
+                             len(os.listdir(f"/proc/{pid}/fd"))))
+    return Kept(*(min(getattr(r, k) for r in readings) for k in Kept.__dataclass_fields__))
+
+
+@pytest.mark.skipif(tl.server_is_sanitized(), reason="sanitizers own the heap: shadow memory, quarantine")
+def test_memory_stays_flat_under_the_matrix(measured_server):
     for _ in range(3):  # warm-up: allocator arenas, thread stacks, first-use pages
         for case in MATRIX:
-            send(hostile_server, case)
-    before = tl.resident_kib(pid)
+            send(measured_server, case)
     rounds = 10
+    before = settled_usage(measured_server)
     for _ in range(rounds):
         for case in MATRIX:
-            check(case, *send(hostile_server, case))
-    after = tl.resident_kib(pid)
-    print(f"RSS after warm-up {before} KiB, after {rounds} more rounds of {len(MATRIX)} cases {after} KiB")
-    assert after - before < 4096, f"resident memory grew {after - before} KiB over {rounds} rounds"
-    assert hostile_server.proc.poll() is None
+            check(case, *send(measured_server, case))
+    after = settled_usage(measured_server)
+    print(f"after warm-up, then after {rounds} rounds of {len(MATRIX)} cases: {before} -> {after}")
+    # It grew by 0 bytes here, quiet or loaded; the smallest block kept a request
+    # (32 bytes with its header) would be 39,360.
+    assert after.heap_bytes - before.heap_bytes < 4096, f"heap in use grew: {before} -> {after}"
+    assert after.threads == before.threads, (before, after)
+    # A few sockets may still be closing when read; one kept a request would be 1230.
+    assert after.open_files <= before.open_files + 4, (before, after)
+    # Coarse, for memory outside malloc (mappings, stacks): 16 MiB is a few arenas' untrimmed tops.
+    assert after.resident_kib - before.resident_kib < 16 << 10, f"resident memory grew: {before} -> {after}"
+    assert measured_server.proc.poll() is None

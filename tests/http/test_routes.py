@@ -316,6 +316,9 @@ def test_metrics_counters_rise(api, terrains):
     for name in ["terrain_tile_cache_hits_total", "terrain_tile_cache_misses_total"]:
         assert types.get(name) == "counter" and name in before
     assert types.get("terrain_tile_bytes_resident") == "gauge"
+    if not tl.server_is_sanitized():  # a sanitizer's allocator has no mallinfo2
+        assert types.get("terrain_heap_bytes_in_use") == "gauge"
+        assert before["terrain_heap_bytes_in_use"] > 0
     assert before['terrain_tile_bytes_resident{terrain="rand"}'] == 29 * 37 * 4
 
     n_ok, n_missing, n_batch, per_batch = 25, 3, 4, 500
