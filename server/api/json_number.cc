@@ -1,5 +1,6 @@
 #include "api/json_number.h"
 
+#include "api/decimal_powers.h"
 #include "api/shortest_double.h"
 
 #include <algorithm>
@@ -35,8 +36,6 @@ double ParseWithFromChars(std::string_view s, bool tiny) {
 
 constexpr double kExactPowersOfTen[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
                                         1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
-
-constexpr uint64_t kPowersOfTen[] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000};
 
 using uint128_t = unsigned __int128;
 

@@ -1,5 +1,7 @@
 #include "api/shortest_double.h"
 
+#include "api/decimal_powers.h"
+
 #include <bit>
 #include <charconv>
 #include <cstdint>
@@ -10,27 +12,6 @@ namespace terrain::api {
 namespace {
 
 using uint128 = unsigned __int128;
-
-constexpr uint64_t kPow10[] = {1ull,
-                               10ull,
-                               100ull,
-                               1000ull,
-                               10000ull,
-                               100000ull,
-                               1000000ull,
-                               10000000ull,
-                               100000000ull,
-                               1000000000ull,
-                               10000000000ull,
-                               100000000000ull,
-                               1000000000000ull,
-                               10000000000000ull,
-                               100000000000000ull,
-                               1000000000000000ull,
-                               10000000000000000ull,
-                               100000000000000000ull,
-                               1000000000000000000ull,
-                               10000000000000000000ull};
 
 constexpr char kDigitPairs[] =
     "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
@@ -51,7 +32,7 @@ uint64_t IntegerPart(uint128 v, int shift) {
 
 int DecimalLength(uint64_t v) {
   const int guess = (std::bit_width(v) * 1233) >> 12;  // floor(log10(2) * bits)
-  return guess + (v >= kPow10[guess]);
+  return guess + (v >= kPowersOfTen[guess]);
 }
 
 // The eight decimal digits of v < 10^8 as eight ASCII bytes, the first in
@@ -139,7 +120,7 @@ char* WriteDecimal(char* out, uint64_t digits, int exponent) {
     }
     return out + fixed_length;
   }
-  out[0] = char('0' + ((digits / kPow10[length - 1]) % 10));
+  out[0] = char('0' + ((digits / kPowersOfTen[length - 1]) % 10));
   out[1] = '.';
   text.Store24(out + 2, first + 1);
   char* p = out + length + (length > 1);
@@ -174,7 +155,7 @@ char* WriteShortestDouble(char* out, double value) {
   const uint64_t mantissa = fraction | (uint64_t(1) << 52);
   const int shift = 54 - exponent;                    // 2..63
   const int k = 16 - ((exponent * 78913) >> 18);      // 16 - floor(E log10 2)
-  const uint64_t scale = kPow10[k];
+  const uint64_t scale = kPowersOfTen[k];
   const uint128 mid = uint128(mantissa * 4) * scale;  // < 2^119
   const uint128 upper = mid + 2 * uint128(scale);
   // At a power of two the next double down is half as far as the next up.
@@ -214,7 +195,7 @@ char* WriteShortestDouble(char* out, double value) {
 
   // Of those, the one closest to the value, ties to even: what was dropped,
   // (rest + below / 2^shift) / unit, against one half.
-  const uint64_t unit = kPow10[dropped];
+  const uint64_t unit = kPowersOfTen[dropped];
   const int64_t twice_rest_minus_unit = int64_t(2 * (whole - digits * unit)) - int64_t(unit);
   const uint64_t below = uint64_t(mid) & below_one;
   // 2 rest - unit + 2 below / 2^shift, where 2 below / 2^shift lies in [0, 2).
