@@ -5,8 +5,9 @@
 # viewer in headless Chromium, all through ctest; a 20 s soak at full load
 # (no failed request, resident memory flat). Then the same suite under
 # AddressSanitizer + UndefinedBehaviorSanitizer, the concurrency tests under
-# ThreadSanitizer, and a short bounded libFuzzer run of every target
-# (docs/reliability.md). SKIP_SANITIZERS=1 skips the last two steps.
+# ThreadSanitizer, a short bounded libFuzzer run of every target, and the
+# number parser's and writer's tests on a big-endian machine under qemu
+# (docs/reliability.md). SKIP_SANITIZERS=1 skips the last three steps.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/build.sh
@@ -19,4 +20,5 @@ ctest --test-dir build --output-on-failure -j "$(nproc)" --timeout 300 "$@"
 if [ "${SKIP_SANITIZERS:-0}" != 1 ]; then
   ./scripts/sanitize.sh asan tsan
   FUZZ_SECONDS="${FUZZ_SECONDS:-15}" ./scripts/fuzz.sh
+  ./scripts/bigendian.sh
 fi
