@@ -65,7 +65,12 @@ void ConnectionGuard::Admit(int socket, std::function<void()> serve) {
   c->serve = std::move(serve);
   c->admitted_at = Now();
   c->idle_allowance = std::chrono::nanoseconds(limits_.keep_alive + limits_.headers).count();
-  if (socket >= 0 && waiting_room_.joinable()) c->socket = fcntl(socket, F_DUPFD_CLOEXEC, 0);
+  if (socket >= 0 && waiting_room_.joinable()) {
+    c->socket = fcntl(socket, F_DUPFD_CLOEXEC, 0);
+    // No descriptor for the guard (the process is out of them): the
+    // connection is refused rather than served without deadlines.
+    if (c->socket < 0) ::shutdown(socket, SHUT_RDWR);
+  }
   if (c->socket < 0) {  // unguarded: straight to a worker
     std::lock_guard lock(mutex_);
     c->waiting = false;
@@ -116,7 +121,9 @@ void ConnectionGuard::WaitingRoomLoop() {
       Dispatch(c);
     }
     std::lock_guard lock(mutex_);
-    if (stopping_) {
+    if (watchdog_done_) return;
+    if (stopping_ && !swept_) {
+      swept_ = true;
       // Closed now: connections that have sent nothing (waiting) and idle
       // keep-alive ones, unless a request has begun to arrive on them. The
       // rest are requests in flight: they finish.
@@ -142,8 +149,9 @@ void ConnectionGuard::WaitingRoomLoop() {
         }
       }
       queue_cv_.notify_all();
-      return;
     }
+    // Also while stopping: a request in flight still has its deadlines, so a
+    // slow client cannot hold the stop back.
     CheckDeadlines(Now());
   }
 }
@@ -167,8 +175,10 @@ void ConnectionGuard::CheckDeadlines(int64_t now) {  // mutex_ held
     // The worker's next read returns end-of-file and it closes the connection.
     // The exchange fails if the worker moved on meanwhile (a new deadline or none).
     if (c->deadline.compare_exchange_strong(deadline, 0, std::memory_order_relaxed)) {
-      auto& counter = c->phase.load(std::memory_order_relaxed) == Phase::kBody ? counters_->closed_slow_body
-                                                                                : counters_->closed_slow_headers;
+      const Phase phase = c->phase.load(std::memory_order_relaxed);
+      auto& counter = phase == Phase::kBody     ? counters_->closed_slow_body
+                      : phase == Phase::kAnswer ? counters_->closed_slow_answer
+                                                : counters_->closed_slow_headers;
       counter.fetch_add(1, std::memory_order_relaxed);
       ::shutdown(c->socket, SHUT_RDWR);
     }
@@ -215,23 +225,30 @@ void ConnectionGuard::Finish(Connection* c) {
 }
 
 void ConnectionGuard::Shutdown() {
+  const uint64_t one = 1;
   {
-    std::lock_guard lock(mutex_);
+    std::unique_lock lock(mutex_);
     if (shut_down_) return;
     stopping_ = true;
-  }
-  if (waiting_room_.joinable()) {
-    const uint64_t one = 1;
-    [[maybe_unused]] ssize_t w = write(wake_fd_, &one, sizeof one);
-    waiting_room_.join();
-  }
-  {
-    std::lock_guard lock(mutex_);
+    if (waiting_room_.joinable()) {
+      [[maybe_unused]] ssize_t w = write(wake_fd_, &one, sizeof one);
+      // The sweep first: it queues the waiting connections, which the
+      // workers must still finish before they leave.
+      queue_cv_.wait(lock, [&] { return swept_; });
+    }
     shut_down_ = true;  // workers drain the queue, then leave
   }
   queue_cv_.notify_all();
   for (auto& t : workers_) t.join();
   workers_.clear();
+  if (waiting_room_.joinable()) {
+    {
+      std::lock_guard lock(mutex_);
+      watchdog_done_ = true;
+    }
+    [[maybe_unused]] ssize_t w = write(wake_fd_, &one, sizeof one);
+    waiting_room_.join();
+  }
 }
 
 std::string ConnectionGuard::RenderMetrics(const Counters& c) {
@@ -239,14 +256,15 @@ std::string ConnectionGuard::RenderMetrics(const Counters& c) {
   return "# HELP terrain_connections_accepted_total Connections accepted.\n"
          "# TYPE terrain_connections_accepted_total counter\n"
          "terrain_connections_accepted_total " + n(c.admitted) + "\n"
-         "# HELP terrain_connections_closed_total Connections closed by the server before an answer: silent "
+         "# HELP terrain_connections_closed_total Connections closed by the server before their answer was written: silent "
          "(no byte within the read timeout), slow_headers (headers not complete in time), slow_body (a body "
-         "slower than 16 KiB/s on average after that grace), stop (waiting or "
-         "idle at shutdown).\n"
+         "slower than 16 KiB/s on average after that grace), slow_answer (an answer taken slower than "
+         "16 KiB/s on average after that grace), stop (waiting or idle at shutdown).\n"
          "# TYPE terrain_connections_closed_total counter\n"
          "terrain_connections_closed_total{reason=\"silent\"} " + n(c.closed_silent) + "\n"
          "terrain_connections_closed_total{reason=\"slow_headers\"} " + n(c.closed_slow_headers) + "\n"
          "terrain_connections_closed_total{reason=\"slow_body\"} " + n(c.closed_slow_body) + "\n"
+         "terrain_connections_closed_total{reason=\"slow_answer\"} " + n(c.closed_slow_answer) + "\n"
          "terrain_connections_closed_total{reason=\"stop\"} " + n(c.closed_at_stop) + "\n"
          "# HELP terrain_requests_in_progress Requests between their headers and their answer written.\n"
          "# TYPE terrain_requests_in_progress gauge\n"
@@ -279,6 +297,20 @@ void ConnectionGuard::OnBodyProgress(size_t received) {
 }
 
 void ConnectionGuard::OnBodyDone() { OnRequestHeaders(); }
+
+void ConnectionGuard::OnAnswerReady(size_t bytes) {
+  Connection* c = current_;
+  if (c == nullptr || c->socket < 0 || c->guard == nullptr) return;
+  const Limits& l = c->guard->limits_;
+  c->phase.store(Phase::kAnswer, std::memory_order_relaxed);
+  if (l.min_answer_rate == 0) {
+    c->deadline.store(0, std::memory_order_relaxed);
+    return;
+  }
+  const double allowed_s = double(bytes) / double(l.min_answer_rate);
+  c->deadline.store(Now() + std::chrono::nanoseconds(l.headers).count() + int64_t(allowed_s * 1e9),
+                    std::memory_order_relaxed);
+}
 
 void ConnectionGuard::CloseAfterAnswer() {
   if (Connection* c = current_) c->close_after_answer = true;

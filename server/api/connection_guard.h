@@ -16,7 +16,10 @@
 //     from the end of the previous answer plus `keep_alive`. A watchdog shuts
 //     down the socket of a connection past its deadline, which wakes the
 //     worker with end-of-file. A request body must then arrive at
-//     `min_body_rate` on average, after the same grace.
+//     `min_body_rate` on average, after the same grace, and the answer must
+//     be taken at `min_answer_rate` (a client reading a little every few
+//     seconds would otherwise hold a worker for as long as it likes: the
+//     write timeout bounds only each single stall).
 // Stopping closes waiting and idle keep-alive connections at once and lets
 // requests in flight finish.
 //
@@ -50,6 +53,9 @@ class ConnectionGuard {
     // A request body must arrive at least this fast on average (bytes/s),
     // after a grace of `headers`; 0: no limit.
     size_t min_body_rate = 16 * 1024;
+    // The answer must be taken at least this fast on average (bytes/s),
+    // after the same grace; 0: no limit.
+    size_t min_answer_rate = 16 * 1024;
   };
 
   // What the guard has done, for metrics and tests. Shared so the counts
@@ -59,6 +65,7 @@ class ConnectionGuard {
     std::atomic<uint64_t> closed_silent{0};        // never sent a byte within first_byte
     std::atomic<uint64_t> closed_slow_headers{0};  // past the headers deadline
     std::atomic<uint64_t> closed_slow_body{0};     // body slower than min_body_rate
+    std::atomic<uint64_t> closed_slow_answer{0};   // answer taken slower than min_answer_rate
     std::atomic<uint64_t> closed_at_stop{0};       // waiting or idle when the server stopped
     // Requests from headers parsed to answer written (or their connection's
     // end): how busy the server is, for work that may spread over the cores.
@@ -88,6 +95,7 @@ class ConnectionGuard {
   static void OnRequestHeaders();  // the request's headers are parsed
   static void OnBodyProgress(size_t received);  // `received` bytes of its body read so far
   static void OnBodyDone();         // its body is read
+  static void OnAnswerReady(size_t bytes);  // its answer, `bytes` long, is about to be written
   static void OnResponseWritten();  // its answer is written
   // The connection closes once this answer is written (the request could not
   // be parsed, so the rest of the stream cannot be trusted).
@@ -95,7 +103,7 @@ class ConnectionGuard {
 
  private:
   // kIdle: waiting for the next keep-alive request after an answer.
-  enum class Phase : uint8_t { kQueued, kHeaders, kHandling, kBody, kIdle };
+  enum class Phase : uint8_t { kQueued, kHeaders, kHandling, kBody, kAnswer, kIdle };
   struct Connection;
   static thread_local Connection* current_;  // the connection this worker serves
   using Clock = std::chrono::steady_clock;
@@ -111,12 +119,14 @@ class ConnectionGuard {
   int epoll_fd_ = -1;
   int wake_fd_ = -1;  // eventfd: wakes the waiting room for Shutdown()
 
-  std::mutex mutex_;  // connections_, queue_, stopping_; never held on a request's path
+  std::mutex mutex_;  // connections_, queue_ and the flags below; never held on a request's path
   std::condition_variable queue_cv_;
   std::unordered_set<Connection*> connections_;
   std::deque<Connection*> queue_;
   bool stopping_ = false;
   bool shut_down_ = false;
+  bool swept_ = false;          // the waiting room has closed what stopping closes
+  bool watchdog_done_ = false;  // the workers are joined: the waiting room's thread leaves
 
   const std::shared_ptr<Counters> counters_;
 

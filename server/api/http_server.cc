@@ -2,7 +2,11 @@
 
 #include <sys/socket.h>
 
+#include <cctype>
 #include <chrono>
+#include <optional>
+#include <string>
+#include <string_view>
 #include <utility>
 
 #include <httplib.h>
@@ -56,8 +60,44 @@ class TunedServer : public httplib::Server {
 };
 
 bool ExpectsBody(const std::string& method) {
-  // The methods httplib reads a body for (detail::expect_content).
-  return method == "POST" || method == "PUT" || method == "PATCH" || method == "DELETE" || method == "PRI";
+  // The methods httplib reads a body for (detail::expect_content), but PRI:
+  // it has no route of ours, so httplib would read its body itself, chunked
+  // ones without any limit.
+  return method == "POST" || method == "PUT" || method == "PATCH" || method == "DELETE";
+}
+
+bool IsDecimal(std::string_view s) {
+  return !s.empty() && s.find_first_not_of("0123456789") == std::string_view::npos;
+}
+
+// Framing httplib would read in a way a proxy in front may not (RFC 9112
+// sections 6.1 and 6.3): it lets Transfer-Encoding win over Content-Length,
+// reads any Transfer-Encoding but "chunked" as none, takes the first of
+// several Content-Lengths and reads "+5" or "5x" as 5. Refused, so that no
+// two readers of one stream disagree on where a request ends.
+std::optional<std::string> FramingError(const httplib::Request& req) {
+  const size_t lengths = req.get_header_value_count("Content-Length");
+  const size_t encodings = req.get_header_value_count("Transfer-Encoding");
+  if (lengths > 0 && encodings > 0) return "a request may not have both Content-Length and Transfer-Encoding";
+  if (encodings > 1) return "a request may have one Transfer-Encoding header";
+  if (encodings == 1) {
+    std::string te = req.get_header_value("Transfer-Encoding");
+    for (char& ch : te) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+    if (te != "chunked") return "Transfer-Encoding " + JsonQuote(te) + " is not supported; send chunked or a Content-Length";
+  }
+  for (size_t k = 0; k < lengths; ++k) {
+    const std::string value = req.get_header_value("Content-Length", k);
+    if (!IsDecimal(value)) return "Content-Length must be a number of bytes, got " + JsonQuote(value);
+    if (value != req.get_header_value("Content-Length", 0)) return "the request has two different Content-Lengths";
+  }
+  return std::nullopt;
+}
+
+// httplib 0.11 closes a connection only when the request asked to; the guard
+// closes it once the answer is written.
+void CloseAfterAnswer(httplib::Response& res) {
+  res.set_header("Connection", "close");
+  ConnectionGuard::CloseAfterAnswer();
 }
 
 }  // namespace
@@ -86,12 +126,23 @@ class HttpServer::Impl {
 
     server_.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
       ConnectionGuard::OnRequestHeaders();
+      if (const auto error = FramingError(req)) {
+        const ApiResponse api = ErrorResponse({ErrorCode::kInvalidParameter, *error});
+        res.status = api.status;
+        res.set_content(api.body, std::string(api.content_type));
+        CloseAfterAnswer(res);
+        service_.RecordLibraryAnswer(req.method, req.path, res.status);
+        return httplib::Server::HandlerResponse::Handled;
+      }
       // A request without Content-Length or Transfer-Encoding has no body
       // (RFC 9112 section 6.3): answer it now instead of letting httplib wait
       // for a body until the read timeout.
-      const bool has_body = req.has_header("Content-Length") || req.has_header("Transfer-Encoding");
+      const bool has_body = req.get_header_value_count("Transfer-Encoding") > 0 ||
+                            (req.has_header("Content-Length") && req.get_header_value("Content-Length") != "0");
       if (ExpectsBody(req.method) && has_body) return httplib::Server::HandlerResponse::Unhandled;
       Answer(req, res, {});
+      // A body no route reads (a GET with one) would be read as the next request.
+      if (has_body) CloseAfterAnswer(res);
       return httplib::Server::HandlerResponse::Handled;
     });
     // Bodies are read through a ContentReader so the --max-body-mb limit
@@ -114,10 +165,7 @@ class HttpServer::Impl {
       // After a request the library could not parse (400, 414, 431) the
       // stream is out of step: the rest would be read as another request.
       // httplib 0.11 would keep reading it, so the guard closes it.
-      if (res.status != 413) {
-        res.set_header("Connection", "close");
-        ConnectionGuard::CloseAfterAnswer();
-      }
+      if (res.status != 413) CloseAfterAnswer(res);
       service_.RecordLibraryAnswer(req.method, req.path, res.status);
       return httplib::Server::HandlerResponse::Handled;
     }));
@@ -125,6 +173,12 @@ class HttpServer::Impl {
       ApiResponse api = ErrorResponse({ErrorCode::kInternal, "internal error"});
       res.status = api.status;
       res.set_content(api.body, std::string(api.content_type));
+      CloseAfterAnswer(res);  // the stream is wherever the exception left it
+    });
+    // Runs just before each answer is written: from here the client must
+    // take it at the guard's minimum rate.
+    server_.set_post_routing_handler([](const httplib::Request&, httplib::Response& res) {
+      ConnectionGuard::OnAnswerReady(res.body.size());
     });
   }
 
@@ -134,7 +188,7 @@ class HttpServer::Impl {
       // No route takes form uploads; httplib's multipart reader needs
       // callbacks we do not give, so the body is refused unread.
       Answer(req, res, {});
-      res.set_header("Connection", "close");
+      CloseAfterAnswer(res);
       return;
     }
     std::string body;
@@ -166,7 +220,7 @@ class HttpServer::Impl {
       res.set_content(too_large ? api.body : ErrorResponse({ErrorCode::kInvalidParameter,
                                                                    "the request body could not be read"}).body,
                       std::string(api.content_type));
-      res.set_header("Connection", "close");
+      CloseAfterAnswer(res);
       service_.RecordLibraryAnswer(req.method, req.path, res.status);
       return;
     }

@@ -3,7 +3,8 @@
 // Below kParallelMinItems items the loop runs on the calling thread (thread
 // start-up would cost more than it saves). Above, [0, n) is cut into one
 // contiguous range per core (at most kMaxWorkers) and each runs on its own
-// thread; the call returns when all are done. Tile-load failures recorded
+// thread; the call returns when all are done (the first exception fn threw
+// is rethrown then, on the caller). Tile-load failures recorded
 // on the workers (lazy cache) are passed on to the caller's
 // TileFailureScope, so a handler still answers 503 for them.
 #pragma once
@@ -37,20 +38,35 @@ void ParallelFor(size_t n, Fn&& fn) {
     bool failed = false;
     size_t failures = 0;
     Status first;
+    std::exception_ptr exception;  // from fn (bad_alloc): rethrown on the caller, never past a thread
   };
   std::vector<Worker> workers(cores);
   const size_t per = (n + cores - 1) / cores;
   for (unsigned w = 0; w < cores; ++w) {
     const size_t begin = std::min(n, size_t(w) * per), end = std::min(n, begin + per);
-    workers[w].thread = std::thread([&, begin, end, w] {
+    auto range = [&, begin, end, w] {
       TileFailureScope tiles;
-      for (size_t i = begin; i < end; ++i) fn(i);
+      try {
+        for (size_t i = begin; i < end; ++i) fn(i);
+      } catch (...) {
+        workers[w].exception = std::current_exception();
+      }
       workers[w].failed = tiles.failed();
       workers[w].failures = tiles.count();
       workers[w].first = tiles.first();
-    });
+    };
+    try {
+      workers[w].thread = std::thread(range);
+    } catch (const std::system_error&) {
+      range();  // no thread to be had: this range runs here, and the answer is the same
+    }
   }
-  for (Worker& w : workers) w.thread.join();
+  for (Worker& w : workers) {
+    if (w.thread.joinable()) w.thread.join();
+  }
+  for (const Worker& w : workers) {
+    if (w.exception) std::rethrow_exception(w.exception);
+  }
   for (const Worker& w : workers) {
     for (size_t k = 0; w.failed && k < w.failures; ++k) TileFailureScope::Record(w.first);
   }

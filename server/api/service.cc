@@ -290,6 +290,9 @@ const Service::Catalog& Service::Snapshot() const {
   thread_local Cached cached;
   const uint64_t generation = generation_.load(std::memory_order_acquire);
   if (cached.service != instance_id_ || cached.generation != generation || !cached.catalog) {
+    // Released after the lock: the last reference to an old catalog frees
+    // its terrains, which must not stall every other thread's Snapshot.
+    const std::shared_ptr<const Catalog> previous = std::move(cached.catalog);
     std::lock_guard<std::mutex> lock(catalog_mutex_);
     cached.catalog = catalog_;
     cached.generation = generation_.load(std::memory_order_relaxed);
@@ -315,10 +318,10 @@ Status Service::Reload() {
     }
     names.push_back(t->name);
   }
-  auto fresh = BuildCatalog(*loaded);
+  std::shared_ptr<const Catalog> fresh = BuildCatalog(*loaded);
   {
     std::lock_guard<std::mutex> lock(catalog_mutex_);
-    catalog_ = std::move(fresh);
+    catalog_.swap(fresh);  // the old catalog, now in `fresh`, is released after the lock (see Snapshot)
     generation_.fetch_add(1, std::memory_order_release);
   }
   return Status::Ok();

@@ -211,6 +211,7 @@ void TileCache::Reclaim() {
 
 void TileCache::ReclaimLocked(std::vector<Tile>* to_free) {
   if (retired_.empty()) return;
+  to_free->reserve(to_free->size() + retired_.size());  // so no push_back below throws halfway
   const uint64_t min_active = MinActiveEpoch();
   auto keep = retired_.begin();
   for (auto it = retired_.begin(); it != retired_.end(); ++it) {
@@ -243,6 +244,9 @@ void TileCache::EvictLocked(const LazyTiles* keep_set, size_t keep_index, std::v
       }
     }
     if (victim_set == nullptr) break;  // only the tile just loaded is left
+    // Room first: a push_back that threw after the tile left its slot would
+    // free it under readers that may still hold it.
+    retired_.reserve(retired_.size() + 1);
     LazyTiles::Slot& s = victim_set->slots_[victim];
     s.data.store(nullptr, std::memory_order_seq_cst);
     const size_t bytes = s.tile->byte_size();

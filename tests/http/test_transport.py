@@ -7,6 +7,7 @@ import socket
 import threading
 import time
 
+import pytest
 import requests
 
 import terrain_testlib as tl
@@ -140,3 +141,93 @@ def test_stalled_client_is_dropped_and_others_served(fresh_server, terrains):
         assert requests.get(server.url + "/healthz", timeout=(2, 2)).status_code == 200
     finally:
         stalled.close()
+
+
+def exchange(server, raw: bytes, wait=4.0):
+    """Sends `raw` on a keep-alive connection (no Connection: close) and reads
+    until the server closes it; returns (bytes read, seconds until closed or
+    None if it stayed open for `wait`)."""
+    with socket.create_connection((server.host, server.port), timeout=wait) as s:
+        s.sendall(raw)
+        data, start = b"", time.monotonic()
+        try:
+            while True:
+                chunk = s.recv(65536)
+                if not chunk:
+                    return data, time.monotonic() - start
+                data += chunk
+        except socket.timeout:
+            return data, None
+        except ConnectionResetError:
+            return data, time.monotonic() - start
+
+
+BODY = b'{"points": [[0, 0]]}'
+HEIGHTS = b"POST /v1/terrains/rand/heights HTTP/1.1\r\nHost: t\r\nContent-Type: application/json\r\n"
+AMBIGUOUS_FRAMING = {
+    "Content-Length and Transfer-Encoding": HEIGHTS + b"Content-Length: 4\r\nTransfer-Encoding: chunked\r\n\r\n"
+                                            + b"%x\r\n%s\r\n0\r\n\r\n" % (len(BODY), BODY),
+    "Transfer-Encoding other than chunked": HEIGHTS + b"Transfer-Encoding: gzip, chunked\r\n\r\n"
+                                            + b"%x\r\n%s\r\n0\r\n\r\n" % (len(BODY), BODY),
+    "two Transfer-Encodings": HEIGHTS + b"Transfer-Encoding: chunked\r\nTransfer-Encoding: chunked\r\n\r\n"
+                              + b"%x\r\n%s\r\n0\r\n\r\n" % (len(BODY), BODY),
+    "Content-Length with a sign": HEIGHTS + b"Content-Length: +%d\r\n\r\n%s" % (len(BODY), BODY),
+    "Content-Length with trailing text": HEIGHTS + b"Content-Length: %dx\r\n\r\n%s" % (len(BODY), BODY),
+    "two different Content-Lengths": HEIGHTS + b"Content-Length: %d\r\nContent-Length: 4\r\n\r\n%s" % (len(BODY), BODY),
+}
+
+
+@pytest.mark.parametrize("name", list(AMBIGUOUS_FRAMING))
+def test_ambiguous_framing_is_refused_and_the_connection_closed(main_server, name):
+    """Where httplib and a proxy in front could disagree on where a request
+    ends (RFC 9112 sections 6.1, 6.3), the server answers 400 and closes, so
+    no leftover bytes are read as another request."""
+    data, closed_after = exchange(main_server, AMBIGUOUS_FRAMING[name])
+    head, _, body = data.partition(b"\r\n\r\n")
+    assert head.startswith(b"HTTP/1.1 400 "), (name, data[:300])
+    assert b'"invalid_parameter"' in body, (name, body)
+    assert data.count(b"HTTP/1.1 ") == 1, (name, data)
+    assert closed_after is not None and closed_after < 2, (name, closed_after)
+
+
+def test_agreeing_duplicate_content_lengths_and_chunked_alone_are_served(main_server):
+    for raw in [HEIGHTS + b"Content-Length: %d\r\nContent-Length: %d\r\nConnection: close\r\n\r\n%s"
+                % (len(BODY), len(BODY), BODY),
+                HEIGHTS + b"Transfer-Encoding: Chunked\r\nConnection: close\r\n\r\n%x\r\n%s\r\n0\r\n\r\n"
+                % (len(BODY), BODY)]:
+        data, _ = exchange(main_server, raw)
+        assert data.startswith(b"HTTP/1.1 200 "), data[:300]
+        assert b'{"heights":[' in data
+
+
+def test_a_body_no_route_reads_closes_the_connection(main_server):
+    """A GET with a body is answered; its body, which could hold a second
+    request, is never read as one: the connection closes after the answer
+    (before, it sat until the keep-alive timeout)."""
+    inner = b"GET /v1/terrains HTTP/1.1\r\nHost: t\r\n\r\n"
+    data, closed_after = exchange(main_server, b"GET /healthz HTTP/1.1\r\nHost: t\r\nContent-Length: %d\r\n\r\n%s"
+                                  % (len(inner), inner))
+    assert data.startswith(b"HTTP/1.1 200 ") and data.count(b"HTTP/1.1 ") == 1, data[:300]
+    assert b"connection: close" in data.lower()
+    assert closed_after is not None and closed_after < 2, closed_after
+
+
+def test_pri_with_a_chunked_body_is_answered_without_reading_it(main_server):
+    """PRI (the HTTP/2 preface method) has no route. httplib would read its
+    body itself, chunked ones without any limit: now it is answered at once,
+    with the body still arriving, and the connection closed."""
+    with socket.create_connection((main_server.host, main_server.port), timeout=5) as s:
+        s.sendall(b"PRI / HTTP/1.1\r\nHost: t\r\nTransfer-Encoding: chunked\r\n\r\n" + b"10000\r\n" + b"a" * 65536)
+        start = time.monotonic()
+        data = b""
+        try:
+            while b"\r\n\r\n" not in data:
+                chunk = s.recv(65536)
+                if not chunk:
+                    break
+                data += chunk
+        except ConnectionResetError:
+            pass
+        assert time.monotonic() - start < 2
+    assert data.startswith(b"HTTP/1.1 4"), data[:300]
+    assert b"connection: close" in data.lower()

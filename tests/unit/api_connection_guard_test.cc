@@ -5,8 +5,10 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <future>
 #include <string>
 #include <thread>
@@ -296,6 +298,27 @@ bool ReadBody(int fd, size_t length) {
   return true;
 }
 
+// Admits two connections whose workers read the headers and then run their
+// transfer (a body read or an answer written) on the socket; the fast one
+// first spends 600 ms handling, which is the server's time, not the client's.
+void AdmitSlowAndFast(ConnectionGuard& guard, Pair& slow, Pair& fast, std::promise<bool>& slow_done,
+                      std::promise<bool>& fast_done, std::function<bool(int)> slow_transfer,
+                      std::function<bool(int)> fast_transfer) {
+  guard.Admit(slow.server, [&slow_done, slow_transfer, fd = slow.server] {
+    ReadHeaders(fd);
+    ConnectionGuard::OnRequestHeaders();
+    slow_done.set_value(slow_transfer(fd));
+    close(fd);
+  });
+  guard.Admit(fast.server, [&fast_done, fast_transfer, fd = fast.server] {
+    ReadHeaders(fd);
+    ConnectionGuard::OnRequestHeaders();
+    std::this_thread::sleep_for(600ms);
+    fast_done.set_value(fast_transfer(fd));
+    close(fd);
+  });
+}
+
 TEST(ConnectionGuard, SlowBodyIsCutFastBodyIsNot) {
   ConnectionGuard::Limits limits = Short(2);
   limits.min_body_rate = 1000;  // bytes/s, after the 400 ms grace
@@ -303,19 +326,8 @@ TEST(ConnectionGuard, SlowBodyIsCutFastBodyIsNot) {
   Pair slow, fast;
   std::promise<bool> slow_done, fast_done;
   constexpr size_t kFastBody = 1 << 20;
-  guard.Admit(slow.server, [&, fd = slow.server] {
-    ReadHeaders(fd);
-    ConnectionGuard::OnRequestHeaders();
-    slow_done.set_value(ReadBody(fd, 1000));
-    close(fd);
-  });
-  guard.Admit(fast.server, [&, fd = fast.server] {
-    ReadHeaders(fd);
-    ConnectionGuard::OnRequestHeaders();
-    std::this_thread::sleep_for(600ms);  // handling before the body: not the client's time
-    fast_done.set_value(ReadBody(fd, kFastBody));
-    close(fd);
-  });
+  AdmitSlowAndFast(guard, slow, fast, slow_done, fast_done, [](int fd) { return ReadBody(fd, 1000); },
+                   [](int fd) { return ReadBody(fd, kFastBody); });
   ASSERT_EQ(send(fast.client, "f\n\n", 3, 0), 3);
   std::thread fast_sender([&] {
     const std::string body(kFastBody, 'x');  // 1 MiB at socket speed: far above 1000 B/s
@@ -341,6 +353,105 @@ TEST(ConnectionGuard, SlowBodyIsCutFastBodyIsNot) {
   EXPECT_TRUE(g.get()) << "a fast body was cut";
   EXPECT_EQ(guard.counts().closed_slow_body.load(), 1u);
   EXPECT_EQ(guard.counts().closed_slow_headers.load(), 0u);
+}
+
+// Writes `length` bytes as httplib writes an answer, after telling the guard.
+bool WriteAnswer(int fd, size_t length) {
+  ConnectionGuard::OnAnswerReady(length);
+  const std::string answer(length, 'a');
+  size_t sent = 0;
+  while (sent < length) {
+    const ssize_t n = send(fd, answer.data() + sent, length - sent, MSG_NOSIGNAL);
+    if (n <= 0) return false;
+    sent += size_t(n);
+  }
+  ConnectionGuard::OnResponseWritten();
+  return true;
+}
+
+// Reads `length` bytes, `step` at a time with `pause` between (0: at once);
+// returns how many arrived before end-of-file.
+size_t ReadAnswer(int fd, size_t length, size_t step, std::chrono::milliseconds pause) {
+  std::string buf(step, '\0');
+  size_t got = 0;
+  while (got < length) {
+    const ssize_t n = recv(fd, buf.data(), std::min(step, length - got), 0);
+    if (n <= 0) break;
+    got += size_t(n);
+    if (pause > 0ms) std::this_thread::sleep_for(pause);
+  }
+  return got;
+}
+
+TEST(ConnectionGuard, SlowReaderOfTheAnswerIsCutFastReaderIsNot) {
+  // The write timeout bounds one stall only: a client taking 4 KB every
+  // 20 ms never stalls a write that long, yet would hold the worker for
+  // minutes. 2 MiB at 1 MiB/s after the 400 ms grace: 2.4 s allowed.
+  ConnectionGuard::Limits limits = Short(2);
+  limits.min_answer_rate = 1 << 20;
+  ConnectionGuard guard(limits);
+  constexpr size_t kAnswer = 2 << 20;
+  Pair slow, fast;
+  for (int fd : {slow.server, fast.server, slow.client, fast.client}) {
+    const int small = 16 * 1024;  // so the socket buffers cannot take the answer at once
+    setsockopt(fd, SOL_SOCKET, SO_SNDBUF, &small, sizeof small);
+    setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &small, sizeof small);
+  }
+  std::promise<bool> slow_done, fast_done;
+  const auto write_answer = [](int fd) { return WriteAnswer(fd, kAnswer); };
+  AdmitSlowAndFast(guard, slow, fast, slow_done, fast_done, write_answer, write_answer);
+  ASSERT_EQ(send(fast.client, "f\n\n", 3, 0), 3);
+  ASSERT_EQ(send(slow.client, "s\n\n", 3, 0), 3);
+  const auto start = Clock::now();
+  auto fast_read = std::async(std::launch::async, [&] { return ReadAnswer(fast.client, kAnswer, 65536, 0ms); });
+  const size_t slow_got = ReadAnswer(slow.client, kAnswer, 4096, 20ms);  // ~200 KB/s: 10 s for it all
+  const auto slow_took = Clock::now() - start;
+  auto f = slow_done.get_future();
+  ASSERT_EQ(f.wait_for(3s), std::future_status::ready);
+  EXPECT_FALSE(f.get()) << "the slow reader's answer was written whole";
+  EXPECT_LT(slow_got, kAnswer);
+  EXPECT_GT(slow_took, 2s);   // not before its allowance
+  EXPECT_LT(slow_took, 5s);   // and soon after it
+  EXPECT_EQ(fast_read.get(), kAnswer) << "a fast reader was cut";
+  auto g = fast_done.get_future();
+  ASSERT_EQ(g.wait_for(3s), std::future_status::ready);
+  EXPECT_TRUE(g.get());
+  EXPECT_EQ(guard.counts().closed_slow_answer.load(), 1u);
+  EXPECT_EQ(guard.counts().closed_slow_headers.load(), 0u);
+}
+
+TEST(ConnectionGuard, ShutdownStillCutsASlowBody) {
+  // Requests in flight finish at a stop, but within their deadlines: a body
+  // trickling in must not hold Shutdown back for as long as the client likes.
+  ConnectionGuard::Limits limits = Short(2);
+  limits.min_body_rate = 1000;  // bytes/s, after the 400 ms grace
+  auto guard = std::make_unique<ConnectionGuard>(limits);
+  Pair slow;
+  std::promise<void> body_started;
+  guard->Admit(slow.server, [&, fd = slow.server] {
+    ReadHeaders(fd);
+    ConnectionGuard::OnRequestHeaders();
+    body_started.set_value();
+    ReadBody(fd, 1 << 20);
+    close(fd);
+  });
+  ASSERT_EQ(send(slow.client, "s\n\n", 3, 0), 3);
+  ASSERT_EQ(body_started.get_future().wait_for(2s), std::future_status::ready);
+  std::atomic<bool> stop_sending{false};
+  std::thread trickle([&] {  // for 5 s at most, so a failing guard fails this test rather than hangs it
+    const auto begin = Clock::now();
+    while (!stop_sending && Clock::now() - begin < 5s && send(slow.client, "b", 1, MSG_NOSIGNAL) == 1) {
+      std::this_thread::sleep_for(50ms);
+    }
+    ::shutdown(slow.client, SHUT_WR);
+  });
+  const auto start = Clock::now();
+  guard->Shutdown();
+  const auto took = Clock::now() - start;
+  stop_sending = true;
+  trickle.join();
+  EXPECT_LT(took, 3s) << "Shutdown waited on a body arriving at 20 bytes/s";
+  EXPECT_EQ(guard->counts().closed_slow_body.load(), 1u);
 }
 
 TEST(ConnectionGuard, UnknownSocketIsServedUnguarded) {

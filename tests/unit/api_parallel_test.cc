@@ -1,10 +1,12 @@
 // ParallelFor and ParallelParts: every index and every part runs exactly once,
-// and an exception from the calling thread's part leaves no thread unjoined.
+// and an exception leaves no thread unjoined: ParallelFor rethrows one from
+// any worker on the caller, ParallelParts one from the calling thread's part.
 #include "api/parallel.h"
 
 #include <atomic>
 #include <chrono>
 #include <stdexcept>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -19,6 +21,23 @@ TEST(ParallelFor, EveryIndexRunsOnce) {
     ParallelFor(n, [&](size_t i) { runs[i].fetch_add(1); });
     for (size_t i = 0; i < n; ++i) ASSERT_EQ(runs[i].load(), 1) << n << " items, index " << i;
   }
+}
+
+TEST(ParallelFor, AnExceptionOnAWorkerIsRethrownOnTheCallerAfterTheOthersFinish) {
+  // The last index runs on a worker thread (or here, on one core); before
+  // the fix its exception left the thread's function: std::terminate.
+  const size_t n = 4 * kParallelMinItems;
+  std::atomic<size_t> runs{0};
+  try {
+    ParallelFor(n, [&](size_t i) {
+      if (i == n - 1) throw std::runtime_error("index " + std::to_string(i));
+      runs.fetch_add(1);
+    });
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), ("index " + std::to_string(n - 1)).c_str());
+  }
+  EXPECT_EQ(runs.load(), n - 1);  // every other index ran, and was joined before the exception left
 }
 
 TEST(ParallelParts, EveryPartRunsOnceAndPartZeroOnTheCaller) {
