@@ -9,7 +9,7 @@
 # Usage: scripts/bigendian.sh   (about a minute; output in build-s390x/)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-./scripts/install-deps.sh g++-s390x-linux-gnu qemu-user
+./scripts/install-deps.sh g++-s390x-linux-gnu qemu-user googletest
 
 out=build-s390x
 mkdir -p "$out"
