@@ -191,16 +191,20 @@ class HttpServer::Impl {
       CloseAfterAnswer(res);
       return;
     }
-    std::string body;
-    if (const size_t declared = req.get_header_value<uint64_t>("Content-Length"); declared > 0 && declared <= limit) {
-      body.reserve(declared);  // one allocation for the whole body
-    }
     // Past the limit the rest is read and dropped, up to a hard cap, so the
     // connection stays in step for the next request; beyond the cap the read
     // is abandoned and the connection closed.
-    size_t received = 0;
     const size_t drain_cap = limit + (size_t(64) << 20);
+    const size_t declared = req.get_header_value<uint64_t>("Content-Length");  // 0 when chunked
+    std::string body;
+    if (declared > 0 && declared <= limit) body.reserve(declared);  // one allocation for the whole body
+    size_t received = 0;
     ConnectionGuard::OnBodyProgress(0);
+    // httplib drains a Content-Length past the limit itself, without calling
+    // back: counted as received at once, the drain has the rate's time for
+    // all of it, up to the cap, instead of being cut as a slow body when the
+    // grace ends. (Past the cap it keeps only the grace.)
+    if (declared > limit && declared <= drain_cap) ConnectionGuard::OnBodyProgress(declared);
     const bool complete = reader([&](const char* data, size_t length) {
       received += length;
       ConnectionGuard::OnBodyProgress(received);
@@ -215,16 +219,20 @@ class HttpServer::Impl {
     // httplib refuses a Content-Length past the limit itself, with 413.
     const bool too_large = received > limit || (!complete && res.status == 413);
     if (too_large || !complete) {
-      const ApiResponse api = ErrorResponse(ErrorForLibraryStatus(413, limit));
-      res.status = too_large ? api.status : 400;
-      res.set_content(too_large ? api.body : ErrorResponse({ErrorCode::kInvalidParameter,
-                                                                   "the request body could not be read"}).body,
-                      std::string(api.content_type));
-      CloseAfterAnswer(res);
-      service_.RecordLibraryAnswer(req.method, req.path, res.status);
+      ReadFailed(req, res, too_large);
       return;
     }
     Answer(req, res, body);
+  }
+
+  // A body past the limit (413) or unreadable (400): answered, then closed.
+  void ReadFailed(const httplib::Request& req, httplib::Response& res, bool too_large) {
+    const ApiResponse api = too_large ? ErrorResponse(ErrorForLibraryStatus(413, service_.config().max_body_bytes))
+                                      : ErrorResponse({ErrorCode::kInvalidParameter, "the request body could not be read"});
+    res.status = api.status;
+    res.set_content(api.body, std::string(api.content_type));
+    CloseAfterAnswer(res);
+    service_.RecordLibraryAnswer(req.method, req.path, res.status);
   }
 
   void Answer(const httplib::Request& req, httplib::Response& res, std::string_view body) {

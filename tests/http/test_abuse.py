@@ -213,3 +213,30 @@ def test_requests_in_progress_counts_requests_not_connections(fresh_server, terr
     finally:
         uploading.close()
         idle.close()
+
+
+def test_body_past_the_limit_sent_slowly_gets_413_not_a_cut(fresh_server, terrains):
+    """A Content-Length past --max-body-mb is drained by httplib itself, without
+    telling the guard: it used to be cut as a slow body once the read timeout's
+    grace ended, so a client on a slow link saw its connection reset instead of
+    the 413. Now the drain has the body rate's time for the declared length."""
+    server = fresh_server("--max-body-mb", "1", "--read-timeout-s", "1", "--no-access-log",
+                          terrains["rand"].manifest_path)
+    length = (1 << 20) + (512 << 10)  # 1.5 MiB: past the limit, within the drain cap
+    with socket.create_connection((server.host, server.port), timeout=10) as s:
+        s.sendall(f"POST /v1/terrains/rand/heights HTTP/1.1\r\nHost: {server.hostport}\r\n"
+                  f"Content-Type: application/json\r\nContent-Length: {length}\r\n\r\n".encode())
+        start, sent, step = time.monotonic(), 0, 64 << 10
+        while sent < length:  # about 600 KB/s: 2.5 s for it all, past the 1 s grace
+            s.sendall(b" " * min(step, length - sent))
+            sent += min(step, length - sent)
+            time.sleep(0.1)
+        assert time.monotonic() - start > 1.5
+        data = b""
+        while b"\r\n\r\n" not in data:
+            chunk = s.recv(65536)
+            assert chunk, f"closed without an answer after {sent} bytes"
+            data += chunk
+    assert data.startswith(b"HTTP/1.1 413 "), data[:200]
+    metrics = requests.get(server.url + "/metrics", timeout=5).text
+    assert 'terrain_connections_closed_total{reason="slow_body"} 0' in metrics
