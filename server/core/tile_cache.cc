@@ -330,12 +330,23 @@ Status LazyTiles::CheckSeamsLocked(size_t i, const Tile& t) const {
 
 const void* LazyTiles::Miss(size_t i, bool* unavailable) {
   Slot& s = slots_[i];
+  const uint64_t attempts_before = s.attempts.load(std::memory_order_relaxed);
   std::unique_lock<std::mutex> slot_lock(s.load_mu);
   // A concurrent first request may have loaded it while we waited.
   if (const void* p = s.data.load(std::memory_order_acquire)) {
     cache_->hits_.fetch_add(1, std::memory_order_relaxed);
     *unavailable = false;
     return p;
+  }
+  // Or tried and failed: that answers for every query that waited on it, so
+  // N requests on a tile that cannot be read pay one load, not N in a row.
+  // A query that comes after the failure tries again.
+  if (s.attempts.load(std::memory_order_relaxed) != attempts_before && !s.last_failure.ok()) {
+    const Status reported(StatusCode::kUnavailable, s.last_failure.message());
+    slot_lock.unlock();
+    TileFailureScope::Record(reported);
+    *unavailable = true;
+    return nullptr;
   }
   cache_->misses_.fetch_add(1, std::memory_order_relaxed);
   const auto start = std::chrono::steady_clock::now();
@@ -344,6 +355,8 @@ const void* LazyTiles::Miss(size_t i, bool* unavailable) {
       return provider_->Load(i);
     } catch (const std::exception& e) {
       return Unavailable(provider_->TileLabel(i) + ": " + e.what());
+    } catch (...) {
+      return Unavailable(provider_->TileLabel(i) + ": the tile provider threw");
     }
   }();
   Status status = loaded.ok() ? CheckTile(*loaded) : loaded.status();
@@ -365,6 +378,8 @@ const void* LazyTiles::Miss(size_t i, bool* unavailable) {
   }
   const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - start);
   cache_->load_ns_.fetch_add(uint64_t(ns.count()), std::memory_order_relaxed);
+  s.last_failure = status;
+  s.attempts.fetch_add(1, std::memory_order_relaxed);
   slot_lock.unlock();
   to_free.clear();  // frees outside both locks
   if (!status.ok()) {

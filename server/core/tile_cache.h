@@ -56,7 +56,9 @@
 //
 // Errors: a failed load is not cached (the next query retries, so a file
 // put back recovers); it is counted, reported to the failure logger and to
-// the thread's TileFailureScope, and the query answers kUnavailable.
+// the thread's TileFailureScope, and the query answers kUnavailable. Queries
+// that were waiting on that load share its failure instead of each trying
+// again in turn.
 //
 // Thread safety: everything here may be used from any number of threads.
 #pragma once
@@ -199,6 +201,8 @@ class LazyTiles {
     std::atomic<const void*> data{nullptr};
     std::atomic<uint64_t> tick{0};
     std::mutex load_mu;
+    std::atomic<uint64_t> attempts{0};  // loads tried; changed under load_mu
+    Status last_failure;                // of the last load tried, OK if it loaded; under load_mu
     std::optional<Tile> tile;  // under the cache mutex
     bool present = false;
   };

@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <mutex>
 #include <random>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -32,8 +33,8 @@ class TestProvider final : public TileProvider {
   explicit TestProvider(std::vector<std::optional<Tile>> tiles) : tiles_(std::move(tiles)) {}
   Result<Tile> Load(size_t i) const override {
     calls.fetch_add(1);
-    if (int64_t(i) == fail_index.load()) return DataLoss(tiles_[i]->label() + ": cannot read image: test failure");
     if (delay_ms.load() > 0) std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms.load()));
+    if (int64_t(i) == fail_index.load()) return DataLoss(tiles_[i]->label() + ": cannot read image: test failure");
     const Tile& src = *tiles_[i];
     auto copy = std::shared_ptr<std::vector<uint8_t>>(
         new std::vector<uint8_t>(static_cast<const uint8_t*>(src.data()),
@@ -205,6 +206,42 @@ TEST(CacheCoreTest, ConcurrentFirstRequestsLoadOnce) {
     EXPECT_TRUE(SameAnswer(a.height, want.height));
   }
   EXPECT_EQ(w.cache->stats().misses, 1u);
+}
+
+TEST(CacheCoreTest, ConcurrentRequestsOnAFailingTileShareOneFailedLoad) {
+  // A slow failing load (a tile on a disk that times out): the requests that
+  // waited on it answer with its failure rather than each loading in turn
+  // (8 x 100 ms here); a request after that tries again.
+  World w = MakeWorld(2, 17, 4, 11);
+  w.provider->delay_ms = 100;
+  w.provider->fail_index = 0;
+  const double x = w.eager.bounds().min_x + 1.0, z = w.eager.bounds().max_z - 1.0;  // tile (0, 0)
+  constexpr int kThreads = 8;
+  std::atomic<int> ready{0};
+  std::vector<HeightQuery> answers(kThreads);
+  std::vector<std::string> reported(kThreads);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < kThreads; ++t) {
+    threads.emplace_back([&, t] {
+      ready.fetch_add(1);
+      while (ready.load() < kThreads) {
+      }
+      TileFailureScope scope;
+      answers[size_t(t)] = w.lazy.Height(x, z);
+      if (scope.failed()) reported[size_t(t)] = scope.first().message();
+    });
+  }
+  for (auto& t : threads) t.join();
+  // 1 here; a thread descheduled past the first load's end would try again.
+  EXPECT_LT(w.provider->calls.load(), kThreads / 2) << "each waiting request loaded the tile again";
+  for (int t = 0; t < kThreads; ++t) {
+    EXPECT_EQ(answers[size_t(t)].status, QueryStatus::kUnavailable) << t;
+    EXPECT_NE(reported[size_t(t)].find("test failure"), std::string::npos) << t << ": " << reported[size_t(t)];
+  }
+  const int calls = w.provider->calls.load();
+  w.provider->fail_index = -1;  // the file is back: the next request loads it
+  EXPECT_EQ(w.lazy.Height(x, z).status, QueryStatus::kOk);
+  EXPECT_EQ(w.provider->calls.load(), calls + 1);
 }
 
 TEST(CacheCoreTest, FailingTileIsUnavailableAndRecovers) {
