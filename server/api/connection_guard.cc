@@ -225,10 +225,14 @@ void ConnectionGuard::Finish(Connection* c) {
 }
 
 void ConnectionGuard::Shutdown() {
+  // Once; a caller racing the first waits for it to finish.
+  std::call_once(shutdown_once_, [this] { StopAndJoin(); });
+}
+
+void ConnectionGuard::StopAndJoin() {
   const uint64_t one = 1;
   {
     std::unique_lock lock(mutex_);
-    if (shut_down_) return;
     stopping_ = true;
     if (waiting_room_.joinable()) {
       [[maybe_unused]] ssize_t w = write(wake_fd_, &one, sizeof one);

@@ -83,7 +83,7 @@ class ConnectionGuard {
   void Admit(int socket, std::function<void()> serve);
 
   // Closes waiting and idle connections, lets requests in flight finish, and
-  // joins every thread. Safe to call more than once.
+  // joins every thread. Safe to call more than once, from any threads.
   void Shutdown();
 
   const Counters& counts() const { return *counters_; }
@@ -114,6 +114,7 @@ class ConnectionGuard {
   void Dispatch(Connection* c);
   void Finish(Connection* c);
   void CheckDeadlines(int64_t now);
+  void StopAndJoin();  // Shutdown's work, run once
 
   const Limits limits_;
   int epoll_fd_ = -1;
@@ -123,6 +124,7 @@ class ConnectionGuard {
   std::condition_variable queue_cv_;
   std::unordered_set<Connection*> connections_;
   std::deque<Connection*> queue_;
+  std::once_flag shutdown_once_;
   bool stopping_ = false;
   bool shut_down_ = false;
   bool swept_ = false;          // the waiting room has closed what stopping closes

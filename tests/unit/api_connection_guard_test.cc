@@ -255,6 +255,35 @@ TEST(ConnectionGuard, ShutdownClosesWaitingAndIdleAndFinishesInFlight) {
   guard->Shutdown();  // a second call is harmless
 }
 
+TEST(ConnectionGuard, ShutdownFromTwoThreadsAtOnceWaitsForTheRequestInFlight) {
+  // A signal handler's thread and a destructor may both stop the server:
+  // before, both joined the same threads (std::terminate or a hang).
+  auto guard = std::make_unique<ConnectionGuard>(Short(2));
+  Pair busy;
+  std::promise<void> started;
+  std::atomic<bool> finished{false};
+  guard->Admit(busy.server, [&, fd = busy.server] {
+    ReadHeaders(fd);
+    ConnectionGuard::OnRequestHeaders();
+    started.set_value();
+    std::this_thread::sleep_for(300ms);
+    finished = true;
+    close(fd);
+  });
+  ASSERT_EQ(send(busy.client, "b\n\n", 3, 0), 3);
+  ASSERT_EQ(started.get_future().wait_for(2s), std::future_status::ready);
+  std::atomic<int> returned_before_finished{0};
+  auto stop = [&] {
+    guard->Shutdown();
+    if (!finished) returned_before_finished.fetch_add(1);
+  };
+  std::thread first(stop), second(stop);
+  first.join();
+  second.join();
+  EXPECT_TRUE(finished);
+  EXPECT_EQ(returned_before_finished.load(), 0) << "a Shutdown returned with the request still in flight";
+}
+
 TEST(ConnectionGuard, TimeQueuedForABusyWorkerIsNotTheClients) {
   ConnectionGuard guard(Short(1));
   Pair busy, queued;
