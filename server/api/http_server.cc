@@ -66,6 +66,11 @@ bool ExpectsBody(const std::string& method) {
   return method == "POST" || method == "PUT" || method == "PATCH" || method == "DELETE";
 }
 
+std::string Lowercase(std::string s) {
+  for (char& ch : s) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+  return s;
+}
+
 bool IsDecimal(std::string_view s) {
   return !s.empty() && s.find_first_not_of("0123456789") == std::string_view::npos;
 }
@@ -81,8 +86,7 @@ std::optional<std::string> FramingError(const httplib::Request& req) {
   if (lengths > 0 && encodings > 0) return "a request may not have both Content-Length and Transfer-Encoding";
   if (encodings > 1) return "a request may have one Transfer-Encoding header";
   if (encodings == 1) {
-    std::string te = req.get_header_value("Transfer-Encoding");
-    for (char& ch : te) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+    const std::string te = Lowercase(req.get_header_value("Transfer-Encoding"));
     if (te != "chunked") return "Transfer-Encoding " + JsonQuote(te) + " is not supported; send chunked or a Content-Length";
   }
   for (size_t k = 0; k < lengths; ++k) {
@@ -127,11 +131,17 @@ class HttpServer::Impl {
     server_.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
       ConnectionGuard::OnRequestHeaders();
       if (const auto error = FramingError(req)) {
-        const ApiResponse api = ErrorResponse({ErrorCode::kInvalidParameter, *error});
-        res.status = api.status;
-        res.set_content(api.body, std::string(api.content_type));
-        CloseAfterAnswer(res);
-        service_.RecordLibraryAnswer(req.method, req.path, res.status);
+        RefuseAndClose(req, res, {ErrorCode::kInvalidParameter, *error});
+        return httplib::Server::HandlerResponse::Handled;
+      }
+      // httplib would inflate a gzip or br body before we see a byte, so the
+      // body rate would count inflated bytes (a trickle of compressed zeros
+      // earning an hour) and 64 KB on the wire could cost 64 MB of work.
+      if (const std::string coding = Lowercase(req.get_header_value("Content-Encoding"));
+          !coding.empty() && coding != "identity") {
+        RefuseAndClose(req, res, {ErrorCode::kUnsupportedMediaType, "request bodies are taken uncompressed; "
+                                                                    "Content-Encoding " + JsonQuote(coding) +
+                                                                    " is not supported"});
         return httplib::Server::HandlerResponse::Handled;
       }
       // A request without Content-Length or Transfer-Encoding has no body
@@ -219,16 +229,17 @@ class HttpServer::Impl {
     // httplib refuses a Content-Length past the limit itself, with 413.
     const bool too_large = received > limit || (!complete && res.status == 413);
     if (too_large || !complete) {
-      ReadFailed(req, res, too_large);
+      RefuseAndClose(req, res, too_large ? ErrorForLibraryStatus(413, limit)
+                                         : ApiError{ErrorCode::kInvalidParameter, "the request body could not be read"});
       return;
     }
     Answer(req, res, body);
   }
 
-  // A body past the limit (413) or unreadable (400): answered, then closed.
-  void ReadFailed(const httplib::Request& req, httplib::Response& res, bool too_large) {
-    const ApiResponse api = too_large ? ErrorResponse(ErrorForLibraryStatus(413, service_.config().max_body_bytes))
-                                      : ErrorResponse({ErrorCode::kInvalidParameter, "the request body could not be read"});
+  // Answers `error` and closes the connection: the request's body (if any)
+  // is not read, or not all of it, so the stream is out of step.
+  void RefuseAndClose(const httplib::Request& req, httplib::Response& res, const ApiError& error) {
+    const ApiResponse api = ErrorResponse(error);
     res.status = api.status;
     res.set_content(api.body, std::string(api.content_type));
     CloseAfterAnswer(res);

@@ -1,6 +1,7 @@
 """Connections: keep-alive reuse, concurrent clients, a stalled client."""
 from __future__ import annotations
 
+import gzip
 import http.client
 import random
 import socket
@@ -231,3 +232,20 @@ def test_pri_with_a_chunked_body_is_answered_without_reading_it(main_server):
         assert time.monotonic() - start < 2
     assert data.startswith(b"HTTP/1.1 4"), data[:300]
     assert b"connection: close" in data.lower()
+
+
+def test_compressed_request_bodies_are_refused_and_identity_is_served(main_server):
+    """httplib would inflate a gzip body before the guard sees a byte: the body
+    rate would count inflated bytes (compressed zeros trickled in would earn an
+    hour a worker), and 64 KB on the wire could cost 64 MB of work. Refused
+    with 415 and closed; `identity` is no encoding and is served."""
+    packed = gzip.compress(BODY)
+    raw = HEIGHTS + b"Content-Encoding: gzip\r\nContent-Length: %d\r\n\r\n%s" % (len(packed), packed)
+    data, closed_after = exchange(main_server, raw)
+    head, _, body = data.partition(b"\r\n\r\n")
+    assert head.startswith(b"HTTP/1.1 415 "), data[:300]
+    assert b'"unsupported_media_type"' in body and b"gzip" in body, body
+    assert closed_after is not None and closed_after < 2, closed_after
+    data, _ = exchange(main_server, HEIGHTS + b"Content-Encoding: Identity\r\nContent-Length: %d\r\nConnection: close"
+                       b"\r\n\r\n%s" % (len(BODY), BODY))
+    assert data.startswith(b"HTTP/1.1 200 ") and b'{"heights":[' in data, data[:300]
