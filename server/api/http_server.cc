@@ -97,6 +97,9 @@ std::optional<std::string> FramingError(const httplib::Request& req) {
   return std::nullopt;
 }
 
+// A body past --max-body-mb is still read, and dropped, up to this much.
+size_t DrainCap(size_t max_body_bytes) { return max_body_bytes + (size_t(64) << 20); }
+
 // httplib 0.11 closes a connection only when the request asked to; the guard
 // closes it once the answer is written.
 void CloseAfterAnswer(httplib::Response& res) {
@@ -126,7 +129,11 @@ class HttpServer::Impl {
     server_.set_keep_alive_timeout(config_.keep_alive_timeout_s);
     server_.set_read_timeout(config_.read_timeout_s, 0);
     server_.set_write_timeout(config_.write_timeout_s, 0);
-    server_.set_payload_max_length(service_.config().max_body_bytes);
+    // httplib drains a Content-Length past its own limit without calling
+    // back, so the guard could not hold that drain to the body rate (a byte
+    // every few seconds would keep it going). Its limit is the drain cap;
+    // ReadAndAnswer enforces --max-body-mb while it sees every byte.
+    server_.set_payload_max_length(DrainCap(service_.config().max_body_bytes));
 
     server_.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
       ConnectionGuard::OnRequestHeaders();
@@ -201,20 +208,15 @@ class HttpServer::Impl {
       CloseAfterAnswer(res);
       return;
     }
-    // Past the limit the rest is read and dropped, up to a hard cap, so the
-    // connection stays in step for the next request; beyond the cap the read
-    // is abandoned and the connection closed.
-    const size_t drain_cap = limit + (size_t(64) << 20);
+    // Past the limit the rest is read and dropped, up to the drain cap, so
+    // the 413 reaches the client and the connection stays in step; beyond
+    // the cap the read is abandoned and the connection closed.
+    const size_t drain_cap = DrainCap(limit);
     const size_t declared = req.get_header_value<uint64_t>("Content-Length");  // 0 when chunked
     std::string body;
     if (declared > 0 && declared <= limit) body.reserve(declared);  // one allocation for the whole body
     size_t received = 0;
     ConnectionGuard::OnBodyProgress(0);
-    // httplib drains a Content-Length past the limit itself, without calling
-    // back: counted as received at once, the drain has the rate's time for
-    // all of it, up to the cap, instead of being cut as a slow body when the
-    // grace ends. (Past the cap it keeps only the grace.)
-    if (declared > limit && declared <= drain_cap) ConnectionGuard::OnBodyProgress(declared);
     const bool complete = reader([&](const char* data, size_t length) {
       received += length;
       ConnectionGuard::OnBodyProgress(received);
@@ -226,7 +228,7 @@ class HttpServer::Impl {
       return received <= drain_cap;
     });
     ConnectionGuard::OnBodyDone();
-    // httplib refuses a Content-Length past the limit itself, with 413.
+    // httplib refuses a Content-Length past the drain cap itself, with 413.
     const bool too_large = received > limit || (!complete && res.status == 413);
     if (too_large || !complete) {
       RefuseAndClose(req, res, too_large ? ErrorForLibraryStatus(413, limit)

@@ -48,16 +48,16 @@ void ParallelFor(size_t n, Fn&& fn) {
       TileFailureScope tiles;
       try {
         for (size_t i = begin; i < end; ++i) fn(i);
+        workers[w].failed = tiles.failed();
+        workers[w].failures = tiles.count();
+        workers[w].first = tiles.first();  // copies a message: may throw too
       } catch (...) {
         workers[w].exception = std::current_exception();
       }
-      workers[w].failed = tiles.failed();
-      workers[w].failures = tiles.count();
-      workers[w].first = tiles.first();
     };
     try {
       workers[w].thread = std::thread(range);
-    } catch (const std::system_error&) {
+    } catch (...) {  // system_error, or bad_alloc for the thread's state
       range();  // no thread to be had: this range runs here, and the answer is the same
     }
   }

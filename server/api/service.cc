@@ -494,7 +494,8 @@ ApiResponse Service::HandleMetrics(const Catalog& catalog) const {
          std::to_string(st.bytes_retired));
   metric("terrain_tile_cache_budget_bytes", "gauge", "The tile cache budget (--cache-mb; 0 = every tile loaded).",
          std::to_string(st.budget_bytes));
-#if defined(__GLIBC__) && __GLIBC_PREREQ(2, 33) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+#if __GLIBC_PREREQ(2, 33)  // nested: elsewhere the macro is not defined, and would not parse
   // Live heap bytes, beside RSS: glibc keeps freed memory cached in its
   // arenas, so RSS alone cannot tell a leak from a warm allocator. (Under a
   // sanitizer, which brings its own allocator, mallinfo2 answers 0.)
@@ -502,6 +503,7 @@ ApiResponse Service::HandleMetrics(const Catalog& catalog) const {
   metric("terrain_heap_bytes_in_use", "gauge",
          "Bytes malloc has handed out and not had back (glibc mallinfo2: arenas plus mapped blocks).",
          std::to_string(heap.uordblks + heap.hblkhd));
+#endif
 #endif
   char seconds[64];
   std::snprintf(seconds, sizeof seconds, "%.9g", st.load_seconds_sum);

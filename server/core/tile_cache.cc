@@ -246,7 +246,7 @@ void TileCache::EvictLocked(const LazyTiles* keep_set, size_t keep_index, std::v
     if (victim_set == nullptr) break;  // only the tile just loaded is left
     // Room first: a push_back that threw after the tile left its slot would
     // free it under readers that may still hold it.
-    retired_.reserve(retired_.size() + 1);
+    if (retired_.size() == retired_.capacity()) retired_.reserve(std::max<size_t>(8, 2 * retired_.capacity()));
     LazyTiles::Slot& s = victim_set->slots_[victim];
     s.data.store(nullptr, std::memory_order_seq_cst);
     const size_t bytes = s.tile->byte_size();

@@ -240,3 +240,28 @@ def test_body_past_the_limit_sent_slowly_gets_413_not_a_cut(fresh_server, terrai
     assert data.startswith(b"HTTP/1.1 413 "), data[:200]
     metrics = requests.get(server.url + "/metrics", timeout=5).text
     assert 'terrain_connections_closed_total{reason="slow_body"} 0' in metrics
+
+
+def test_body_past_the_limit_trickled_in_is_cut_as_slow(fresh_server, terrains):
+    """The drain of a body past the limit keeps the body rate: a client that
+    declares 1.5 MiB against a 1 MiB limit and sends a byte every 0.25 s is cut
+    after the 1 s grace, as any slow body is. (A first fix gave the drain the
+    declared length's allowance up front, about 97 s here: a worker held for
+    next to no bandwidth.)"""
+    server = fresh_server("--max-body-mb", "1", "--read-timeout-s", "1", "--no-access-log",
+                          terrains["rand"].manifest_path)
+    with socket.create_connection((server.host, server.port), timeout=10) as s:
+        s.sendall(f"POST /v1/terrains/rand/heights HTTP/1.1\r\nHost: {server.hostport}\r\n"
+                  f"Content-Type: application/json\r\nContent-Length: {(1 << 20) + (512 << 10)}\r\n\r\n".encode())
+        start, cut = time.monotonic(), False
+        while time.monotonic() - start < 6:
+            try:
+                s.send(b" ")
+            except OSError:
+                cut = True
+                break
+            time.sleep(0.25)
+        assert cut or closed_by_server(s, 1.0), "the trickled drain was not cut"
+        assert time.monotonic() - start < 6
+    metrics = requests.get(server.url + "/metrics", timeout=5).text
+    assert 'terrain_connections_closed_total{reason="slow_body"} 1' in metrics
