@@ -37,6 +37,21 @@ def closed_by_server(sock, within):
         return False
 
 
+def trickle(sock, seconds, done=lambda: False):
+    """Sends a body byte every 0.25 s for up to `seconds`, or until done();
+    True if the server cut the connection meanwhile."""
+    start = time.monotonic()
+    while time.monotonic() - start < seconds:
+        try:
+            sock.send(b" ")
+        except OSError:
+            return True
+        time.sleep(0.25)
+        if done():
+            return False
+    return False
+
+
 def requests_in_progress(server):
     """The terrain_requests_in_progress gauge, read on a new connection (so it counts 1 itself)."""
     text = requests.get(server.url + "/metrics", timeout=5, headers={"Connection": "close"}).text
@@ -100,16 +115,8 @@ def test_slow_body_is_cut_and_others_served(fresh_server, terrains):
         slow.sendall(f"POST /v1/terrains/rand/heights HTTP/1.1\r\nHost: {server.hostport}\r\n"
                      "Content-Type: application/json\r\nContent-Length: 1000\r\n\r\n".encode())
         start = time.monotonic()
-        cut = False
-        while time.monotonic() - start < 6:
-            try:
-                slow.send(b" ")
-            except OSError:
-                cut = True
-                break
-            time.sleep(0.25)
-            if time.monotonic() - start > 1.0 and healthz_ok(server, timeout=4.0) < 3.0:
-                break  # the only worker is serving others again
+        # Stops early once the only worker is serving others again.
+        cut = trickle(slow, 6, lambda: time.monotonic() - start > 1.0 and healthz_ok(server, timeout=4.0) < 3.0)
         assert cut or closed_by_server(slow, 3.0), "the slow body's connection is still open"
         assert time.monotonic() - start < 6
         metrics = requests.get(server.url + "/metrics", timeout=5).text
@@ -253,14 +260,8 @@ def test_body_past_the_limit_trickled_in_is_cut_as_slow(fresh_server, terrains):
     with socket.create_connection((server.host, server.port), timeout=10) as s:
         s.sendall(f"POST /v1/terrains/rand/heights HTTP/1.1\r\nHost: {server.hostport}\r\n"
                   f"Content-Type: application/json\r\nContent-Length: {(1 << 20) + (512 << 10)}\r\n\r\n".encode())
-        start, cut = time.monotonic(), False
-        while time.monotonic() - start < 6:
-            try:
-                s.send(b" ")
-            except OSError:
-                cut = True
-                break
-            time.sleep(0.25)
+        start = time.monotonic()
+        cut = trickle(s, 6)
         assert cut or closed_by_server(s, 1.0), "the trickled drain was not cut"
         assert time.monotonic() - start < 6
     metrics = requests.get(server.url + "/metrics", timeout=5).text
