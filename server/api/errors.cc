@@ -1,5 +1,7 @@
 #include "api/errors.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 
 namespace terrain::api {
@@ -56,6 +58,12 @@ size_t Utf8SequenceLength(std::string_view s, size_t at) {
     return continuation(1, lo, hi) && continuation(2) && continuation(3) ? 4 : 0;
   }
   return 0;
+}
+
+bool EqualsIgnoreCase(std::string_view a, std::string_view b) {
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
+           return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
+         });
 }
 
 std::string JsonQuote(std::string_view s) {

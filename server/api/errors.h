@@ -51,6 +51,9 @@ ApiError TileUnavailableError(const std::string& first_failure, size_t failures)
 // `s` quoted as a JSON string (with escapes), for messages and answers.
 std::string JsonQuote(std::string_view s);
 
+// ASCII case-insensitive equality (header values, media types).
+bool EqualsIgnoreCase(std::string_view a, std::string_view b);
+
 // The length of the well-formed UTF-8 sequence starting at s[at] (Unicode
 // table 3-7: no overlong forms, no surrogates, nothing past U+10FFFF), or 0.
 size_t Utf8SequenceLength(std::string_view s, size_t at);

@@ -2,7 +2,6 @@
 
 #include <sys/socket.h>
 
-#include <cctype>
 #include <chrono>
 #include <optional>
 #include <string>
@@ -66,11 +65,6 @@ bool ExpectsBody(const std::string& method) {
   return method == "POST" || method == "PUT" || method == "PATCH" || method == "DELETE";
 }
 
-std::string Lowercase(std::string s) {
-  for (char& ch : s) ch = char(std::tolower(static_cast<unsigned char>(ch)));
-  return s;
-}
-
 bool IsDecimal(std::string_view s) {
   return !s.empty() && s.find_first_not_of("0123456789") == std::string_view::npos;
 }
@@ -86,8 +80,8 @@ std::optional<std::string> FramingError(const httplib::Request& req) {
   if (lengths > 0 && encodings > 0) return "a request may not have both Content-Length and Transfer-Encoding";
   if (encodings > 1) return "a request may have one Transfer-Encoding header";
   if (encodings == 1) {
-    const std::string te = Lowercase(req.get_header_value("Transfer-Encoding"));
-    if (te != "chunked") return "Transfer-Encoding " + JsonQuote(te) + " is not supported; send chunked or a Content-Length";
+    const std::string te = req.get_header_value("Transfer-Encoding");
+    if (!EqualsIgnoreCase(te, "chunked")) return "Transfer-Encoding " + JsonQuote(te) + " is not supported; send chunked or a Content-Length";
   }
   for (size_t k = 0; k < lengths; ++k) {
     const std::string value = req.get_header_value("Content-Length", k);
@@ -144,8 +138,8 @@ class HttpServer::Impl {
       // httplib would inflate a gzip or br body before we see a byte, so the
       // body rate would count inflated bytes (a trickle of compressed zeros
       // earning an hour) and 64 KB on the wire could cost 64 MB of work.
-      if (const std::string coding = Lowercase(req.get_header_value("Content-Encoding"));
-          !coding.empty() && coding != "identity") {
+      if (const std::string coding = req.get_header_value("Content-Encoding");
+          !coding.empty() && !EqualsIgnoreCase(coding, "identity")) {
         RefuseAndClose(req, res, {ErrorCode::kUnsupportedMediaType, "request bodies are taken uncompressed; "
                                                                     "Content-Encoding " + JsonQuote(coding) +
                                                                     " is not supported"});

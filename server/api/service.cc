@@ -126,12 +126,6 @@ std::string_view MediaType(std::string_view content_type) {
   return t;
 }
 
-bool EqualsIgnoreCase(std::string_view a, std::string_view b) {
-  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
-           return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
-         });
-}
-
 ApiResponse JsonResponse(std::string body, size_t points = 0) {
   ApiResponse r;
   r.body = std::move(body);
