@@ -3,6 +3,7 @@
 //   small: 257 x 257 u16 samples in one tile (132 KiB, cache-resident; small_u8:
 //          the same grid as 8-bit samples), and
 //   large: 8193 x 8193 u16 samples as 32 x 32 tiles of 257 (~129 MiB),
+// each also as a lazy (--cache-mb) surface with every tile resident,
 // with random points (uniform over the terrain) and coherent points (a random
 // walk with steps of at most half a cell). Each thread queries its own batch
 // of kBatch points; items/s counts points, so ns/point = 1e9 / items_per_second
@@ -24,6 +25,7 @@
 #include "core/heights_avx2.h"
 #include "core/surface.h"
 #include "core/tile.h"
+#include "core/tile_cache.h"
 
 namespace {
 
@@ -38,7 +40,20 @@ uint16_t SyntheticSample(int64_t row, int64_t col) {
   return uint16_t(((row * 3 + col * 5) & 0x7fff) + (h & 0x3ff));
 }
 
-Surface BuildWorld(int tiles_per_side, int tile_size, bool eight_bit = false) {
+// Lends prepared tiles to a lazy surface (a Tile shares its samples).
+class LendingProvider final : public terrain::TileProvider {
+ public:
+  explicit LendingProvider(std::vector<std::optional<terrain::Tile>> tiles) : tiles_(std::move(tiles)) {}
+  terrain::Result<terrain::Tile> Load(size_t i) const override { return *tiles_[i]; }
+  size_t TileBytes(size_t i) const override { return tiles_[i] ? tiles_[i]->byte_size() : 0; }
+
+ private:
+  std::vector<std::optional<terrain::Tile>> tiles_;
+};
+
+// lazy: a --cache-mb surface over the same tiles, with a budget that holds
+// them all, every tile loaded before the first timing (warm).
+Surface BuildWorld(int tiles_per_side, int tile_size, bool eight_bit = false, bool lazy = false) {
   terrain::SurfaceSpec spec;
   spec.layout = {tiles_per_side, tiles_per_side, tile_size, tile_size};
   const int64_t n = int64_t(tiles_per_side) * (tile_size - 1) + 1;
@@ -65,7 +80,23 @@ Surface BuildWorld(int tiles_per_side, int tile_size, bool eight_bit = false) {
       }
     }
   }
-  terrain::Result<Surface> s = Surface::Create(spec, std::move(tiles));
+  terrain::Result<Surface> s = [&]() -> terrain::Result<Surface> {
+    if (!lazy) return Surface::Create(spec, std::move(tiles));
+    const terrain::SampleType type = tiles.front()->type();
+    size_t bytes = 0;
+    for (const auto& t : tiles) bytes += t->byte_size();
+    const size_t count = tiles.size();
+    return Surface::CreateLazy(spec, type, std::vector<bool>(count, true),
+                               std::make_shared<LendingProvider>(std::move(tiles)),
+                               std::make_shared<terrain::TileCache>(bytes));
+  }();
+  if (lazy && s.ok()) {  // warm: one point in every tile
+    for (int64_t row = 0; row + 1 < s.value().rows(); row += tile_size - 1) {
+      for (int64_t col = 0; col + 1 < s.value().cols(); col += tile_size - 1) {
+        s.value().Height(spec.frame.origin_x + double(col) + 0.5, spec.frame.origin_z - double(row) - 0.5);
+      }
+    }
+  }
   if (!s.ok()) {
     std::fprintf(stderr, "surface_bench: %s\n", s.status().message().c_str());
     std::abort();
@@ -84,6 +115,15 @@ const Surface& SmallWorld8() {
 }
 const Surface& LargeWorld() {
   static const Surface s = BuildWorld(32, 257);
+  return s;
+}
+
+const Surface& SmallWorldLazy() {
+  static const Surface s = BuildWorld(1, 257, false, /*lazy=*/true);
+  return s;
+}
+const Surface& LargeWorldLazy() {
+  static const Surface s = BuildWorld(32, 257, false, /*lazy=*/true);
   return s;
 }
 
@@ -151,6 +191,12 @@ BENCHMARK_CAPTURE(BM_HeightsScalar, small_random, &SmallWorld, Pattern::kRandom)
 BENCHMARK_CAPTURE(BM_HeightsScalar, small_walk, &SmallWorld, Pattern::kWalk)->UseRealTime();
 BENCHMARK_CAPTURE(BM_HeightsScalar, large_random, &LargeWorld, Pattern::kRandom)->UseRealTime();
 BENCHMARK_CAPTURE(BM_HeightsScalar, large_walk, &LargeWorld, Pattern::kWalk)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Heights, lazy_small_random, &SmallWorldLazy, Pattern::kRandom)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Heights, lazy_large_random, &LargeWorldLazy, Pattern::kRandom)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Heights, lazy_large_walk, &LargeWorldLazy, Pattern::kWalk)->UseRealTime();
+BENCHMARK_CAPTURE(BM_HeightsScalar, lazy_small_random, &SmallWorldLazy, Pattern::kRandom)->UseRealTime();
+BENCHMARK_CAPTURE(BM_HeightsScalar, lazy_large_random, &LargeWorldLazy, Pattern::kRandom)->UseRealTime();
+BENCHMARK_CAPTURE(BM_HeightsScalar, lazy_large_walk, &LargeWorldLazy, Pattern::kWalk)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Height, small_random, &SmallWorld, Pattern::kRandom)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Height, small_walk, &SmallWorld, Pattern::kWalk)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Height, large_random, &LargeWorld, Pattern::kRandom)->UseRealTime();

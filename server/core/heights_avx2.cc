@@ -27,11 +27,21 @@ bool VectorBatchKernelActive() { return CpuHasAvx2() && g_vector_kernel_enabled.
 
 void SetVectorBatchKernel(bool enabled) { g_vector_kernel_enabled.store(enabled, std::memory_order_relaxed); }
 
+namespace {
+size_t DeferAll(size_t n, uint32_t* deferred, uint32_t* tiles_used) {
+  for (size_t i = 0; i < n; ++i) {
+    deferred[i] = uint32_t(i);
+    if (tiles_used != nullptr) tiles_used[i] = uint32_t(-1);
+  }
+  return n;
+}
+}  // namespace
+
 bool VectorKernelSupports(const GridBatchView& v) {
   // Rows, columns, tile indices and sample offsets in a tile live in 32-bit lanes.
   constexpr int64_t kMax = std::numeric_limits<int32_t>::max();
-  return v.last_col + 1 <= kMax && v.last_row + 1 <= kMax && v.tile_rows * v.tile_cols <= kMax &&
-         v.tile_width * (v.tile_step_rows + 1) <= kMax;
+  return v.last_col + 1 <= kMax && v.last_row + 1 <= kMax && v.tile_stride > 0 && v.tile_stride % 8 == 0 &&
+         v.tile_rows * v.tile_cols <= kMax / (v.tile_stride / 8) && v.tile_width * (v.tile_step_rows + 1) <= kMax;
 }
 
 #if defined(__x86_64__)
@@ -125,7 +135,7 @@ template <bool kNormalize>
 
 template <typename Sample, bool kNormalize, Triangulation kTri>
 [[gnu::target("avx2")]] size_t Kernel(const GridBatchView& v, const Point2* points, size_t n, double* out,
-                                      uint32_t* deferred) {
+                                      uint32_t* deferred, uint32_t* tiles_used) {
   const __m256d origin_x = _mm256_set1_pd(v.origin_x), origin_z = _mm256_set1_pd(v.origin_z);
   const __m256d spacing_x = _mm256_set1_pd(v.spacing_x), spacing_z = _mm256_set1_pd(v.spacing_z);
   const __m256d max_c = _mm256_set1_pd(v.max_c), max_d = _mm256_set1_pd(v.max_d);
@@ -141,6 +151,10 @@ template <typename Sample, bool kNormalize, Triangulation kTri>
   const __m128i shift_cols = _mm_cvtsi32_si128(tile_shifts ? v.tile_shift_cols : 0);
   const __m128i tile_cols = _mm_set1_epi32(int32_t(v.tile_cols));
   const __m128i tile_width = _mm_set1_epi32(int32_t(v.tile_width));
+  const int32_t stride_words = int32_t(v.tile_stride / 8);  // tile pointers are words this far apart
+  const __m128i tile_stride = _mm_set1_epi32(stride_words);
+  const long long* tile_words = static_cast<const long long*>(v.tiles);
+  const __m128i no_tile = _mm_set1_epi32(-1);  // LazyTiles::kNoTile
   const __m256i row_bytes = _mm256_set1_epi64x(int64_t(v.tile_width) * int64_t(sizeof(Sample)));
   constexpr int kSampleShift = sizeof(Sample) == 1 ? 0 : sizeof(Sample) == 2 ? 1 : 2;
   // The scalar kernel's kSampleMax: normalize maps u8 and u16 to [0, 1].
@@ -188,9 +202,13 @@ template <typename Sample, bool kNormalize, Triangulation kTri>
     const __m128i local_col = _mm_sub_epi32(col, _mm_mullo_epi32(tile_col, step_cols));
     const __m128i sample_index = _mm_add_epi32(_mm_mullo_epi32(local_row, tile_width), local_col);
     __m256i lanes = _mm256_castpd_si256(ok);
-    const __m256i tile = _mm256_mask_i32gather_epi64(_mm256_setzero_si256(),
-                                                     reinterpret_cast<const long long*>(v.tiles), tile_index, lanes, 8);
-    lanes = _mm256_andnot_si256(_mm256_cmpeq_epi64(tile, _mm256_setzero_si256()), lanes);  // holes
+    const __m128i tile_word = stride_words == 1 ? tile_index : _mm_mullo_epi32(tile_index, tile_stride);
+    const __m256i tile = _mm256_mask_i32gather_epi64(_mm256_setzero_si256(), tile_words, tile_word, lanes, 8);
+    lanes = _mm256_andnot_si256(_mm256_cmpeq_epi64(tile, _mm256_setzero_si256()), lanes);  // holes, not resident
+    if (tiles_used != nullptr) {
+      const __m128i read = _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(lanes, _mm256_setr_epi32(0, 2, 4, 6, 0, 0, 0, 0)));
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(tiles_used + i), _mm_blendv_epi8(no_tile, tile_index, read));
+    }
     const __m256i a_addr = _mm256_add_epi64(tile, _mm256_slli_epi64(_mm256_cvtepi32_epi64(sample_index), kSampleShift));
     const __m256i c_addr = _mm256_add_epi64(a_addr, row_bytes);
     const Corners raw = LoadCorners<Sample>(a_addr, c_addr, lanes);
@@ -252,43 +270,46 @@ template <typename Sample, bool kNormalize, Triangulation kTri>
       }
     }
   }
-  for (; i < n; ++i) deferred[deferred_count++] = uint32_t(i);
+  for (; i < n; ++i) {
+    deferred[deferred_count++] = uint32_t(i);
+    if (tiles_used != nullptr) tiles_used[i] = uint32_t(-1);
+  }
   return deferred_count;
 }
 
 template <typename Sample, bool kNormalize>
-size_t ForTriangulation(const GridBatchView& v, const Point2* points, size_t n, double* out, uint32_t* deferred) {
+size_t ForTriangulation(const GridBatchView& v, const Point2* points, size_t n, double* out, uint32_t* deferred,
+                        uint32_t* used) {
   switch (v.triangulation) {
-    case Triangulation::kBC: return Kernel<Sample, kNormalize, Triangulation::kBC>(v, points, n, out, deferred);
-    case Triangulation::kAD: return Kernel<Sample, kNormalize, Triangulation::kAD>(v, points, n, out, deferred);
+    case Triangulation::kBC: return Kernel<Sample, kNormalize, Triangulation::kBC>(v, points, n, out, deferred, used);
+    case Triangulation::kAD: return Kernel<Sample, kNormalize, Triangulation::kAD>(v, points, n, out, deferred, used);
     case Triangulation::kAlternating:
-      return Kernel<Sample, kNormalize, Triangulation::kAlternating>(v, points, n, out, deferred);
+      return Kernel<Sample, kNormalize, Triangulation::kAlternating>(v, points, n, out, deferred, used);
   }
-  return Kernel<Sample, kNormalize, Triangulation::kBC>(v, points, n, out, deferred);
+  return Kernel<Sample, kNormalize, Triangulation::kBC>(v, points, n, out, deferred, used);
 }
 
 }  // namespace
 
-size_t HeightsVector(const GridBatchView& v, const Point2* points, size_t n, double* out, uint32_t* deferred) {
+size_t HeightsVector(const GridBatchView& v, const Point2* points, size_t n, double* out, uint32_t* deferred,
+                     uint32_t* used) {
   switch (v.type) {
     case SampleType::kU16:
-      return v.normalize ? ForTriangulation<uint16_t, true>(v, points, n, out, deferred)
-                         : ForTriangulation<uint16_t, false>(v, points, n, out, deferred);
-    case SampleType::kI16: return ForTriangulation<int16_t, false>(v, points, n, out, deferred);
-    case SampleType::kF32: return ForTriangulation<float, false>(v, points, n, out, deferred);
+      return v.normalize ? ForTriangulation<uint16_t, true>(v, points, n, out, deferred, used)
+                         : ForTriangulation<uint16_t, false>(v, points, n, out, deferred, used);
+    case SampleType::kI16: return ForTriangulation<int16_t, false>(v, points, n, out, deferred, used);
+    case SampleType::kF32: return ForTriangulation<float, false>(v, points, n, out, deferred, used);
     case SampleType::kU8:
-      return v.normalize ? ForTriangulation<uint8_t, true>(v, points, n, out, deferred)
-                         : ForTriangulation<uint8_t, false>(v, points, n, out, deferred);
+      return v.normalize ? ForTriangulation<uint8_t, true>(v, points, n, out, deferred, used)
+                         : ForTriangulation<uint8_t, false>(v, points, n, out, deferred, used);
   }
-  for (size_t i = 0; i < n; ++i) deferred[i] = uint32_t(i);
-  return n;
+  return DeferAll(n, deferred, used);
 }
 
 #else  // not x86-64: VectorBatchKernelActive() is false and this is never called
 
-size_t HeightsVector(const GridBatchView&, const Point2*, size_t n, double*, uint32_t* deferred) {
-  for (size_t i = 0; i < n; ++i) deferred[i] = uint32_t(i);
-  return n;
+size_t HeightsVector(const GridBatchView&, const Point2*, size_t n, double*, uint32_t* deferred, uint32_t* used) {
+  return DeferAll(n, deferred, used);
 }
 
 #endif

@@ -51,6 +51,12 @@ struct TileAccess {
   ~TileAccess() {
     if (hits) lazy->AddHits(hits);
   }
+  // Drops the current tile's pointer (before a ReadSection::Refresh) but
+  // keeps the failed tile, which is still not retried in this query.
+  void Forget() {
+    index = -1;
+    ptr = nullptr;
+  }
   const void* Get(int64_t i) {
     if (i == index) return ptr;
     index = i;
@@ -578,38 +584,46 @@ void Surface::HeightsKernel(std::span<const Point2> points, std::span<double> ou
   const size_t n = std::min(points.size(), out.size());
   const Point2* in = points.data();
   double* dst = out.data();
+  ReadSection section(kLazy);
+  std::optional<TileAccess> lazy_access;
+  TileAccess* acc = nullptr;
   if constexpr (kLazy) {
-    ReadSection section;
-    TileAccess acc(lazy_.get());
-    acc.release_on_switch = true;  // a batch through a world larger than the budget pins at most one tile
-    for (size_t i = 0; i < n; ++i) {
-      FaceSample face{};  // initialised: GCC cannot see that only kOk reads it
-      dst[i] = Evaluate<Sample, kNormalize, false, true>(k, in[i].x, in[i].z, &face, &acc) == QueryStatus::kOk
-                   ? face.height
-                   : kNaN;
-    }
-  } else {
-    auto scalar = [&](size_t i) {
-      FaceSample face{};
-      dst[i] = Evaluate<Sample, kNormalize, false, false>(k, in[i].x, in[i].z, &face, nullptr) == QueryStatus::kOk
-                   ? face.height
-                   : kNaN;
-    };
-    const detail::GridBatchView v = BatchViewOf(k, sample_type_, kNormalize);
-    if (detail::VectorBatchKernelActive() && detail::VectorKernelSupports(v)) {
-      // Four points a lane group; the points it leaves (edges, holes, bad
-      // input) come back by index for the scalar kernel.
-      constexpr size_t kChunk = 512;
-      uint32_t deferred[kChunk];
-      for (size_t base = 0; base < n; base += kChunk) {
-        const size_t m = std::min(kChunk, n - base);
-        const size_t left = detail::HeightsVector(v, in + base, m, dst + base, deferred);
-        for (size_t j = 0; j < left; ++j) scalar(base + deferred[j]);
-      }
-      return;
-    }
-    for (size_t i = 0; i < n; ++i) scalar(i);
+    acc = &lazy_access.emplace(lazy_.get());
+    acc->release_on_switch = true;  // a batch through a world larger than the budget pins at most one tile
   }
+  auto scalar = [&](size_t i) {
+    FaceSample face{};  // initialised: GCC cannot see that only kOk reads it
+    dst[i] = Evaluate<Sample, kNormalize, false, kLazy>(k, in[i].x, in[i].z, &face, acc) == QueryStatus::kOk
+                 ? face.height
+                 : kNaN;
+  };
+  detail::GridBatchView v = BatchViewOf(k, sample_type_, kNormalize);
+  if constexpr (kLazy) {
+    // The vector kernel reads the slots' pointers itself; a tile not
+    // resident comes back to the scalar kernel, which loads it.
+    v.tiles = lazy_->slot_pointers();
+    v.tile_stride = int64_t(LazyTiles::slot_stride());
+  }
+  if (detail::VectorBatchKernelActive() && detail::VectorKernelSupports(v)) {
+    // Four points a lane group; the points it leaves (edges, holes, bad
+    // input, tiles not resident) come back by index for the scalar kernel.
+    constexpr size_t kChunk = 512;
+    uint32_t deferred[kChunk];
+    [[maybe_unused]] uint32_t tiles_used[kLazy ? kChunk : 1];
+    for (size_t base = 0; base < n; base += kChunk) {
+      const size_t m = std::min(kChunk, n - base);
+      const size_t left = detail::HeightsVector(v, in + base, m, dst + base, deferred, kLazy ? tiles_used : nullptr);
+      if constexpr (kLazy) acc->hits += lazy_->TouchTiles(tiles_used, m);
+      for (size_t j = 0; j < left; ++j) scalar(base + deferred[j]);
+      if constexpr (kLazy) {
+        // No pointer is held between chunks: tiles evicted meanwhile can go.
+        acc->Forget();
+        ReadSection::Refresh();
+      }
+    }
+    return;
+  }
+  for (size_t i = 0; i < n; ++i) scalar(i);
 }
 
 void Surface::Heights(std::span<const Point2> points, std::span<double> out) const {

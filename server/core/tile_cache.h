@@ -186,6 +186,32 @@ class LazyTiles {
   // Adds hits counted by a query (flushed once per query).
   void AddHits(uint64_t n) { cache_->hits_.fetch_add(n, std::memory_order_relaxed); }
 
+  // For the vector batch kernel, which loads slot pointers itself (a gather,
+  // inside a ReadSection, as Get's hit path does): slot i's atomic pointer
+  // (nullptr while not resident) is at slot_pointers() + i * slot_stride()
+  // bytes.
+  const void* slot_pointers() const { return &slots_[0].data; }
+  static constexpr size_t slot_stride() { return sizeof(Slot); }
+  // What Get's hit path does for tiles such a kernel read: refreshes the LRU
+  // tick of each tile in `tiles` (kNoTile where a point read none) and
+  // returns the hits to count, one a run of equal indices, as Get counts one
+  // a tile switch.
+  static constexpr uint32_t kNoTile = 0xFFFFFFFF;
+  uint64_t TouchTiles(const uint32_t* tiles, size_t n) {
+    const uint64_t now = cache_->clock_.load(std::memory_order_relaxed);
+    uint64_t hits = 0;
+    uint32_t previous = kNoTile;
+    for (size_t j = 0; j < n; ++j) {
+      const uint32_t i = tiles[j];
+      if (i == kNoTile || i == previous) continue;
+      previous = i;
+      ++hits;
+      std::atomic<uint64_t>& tick = slots_[i].tick;
+      if (tick.load(std::memory_order_relaxed) != now) tick.store(now, std::memory_order_relaxed);
+    }
+    return hits;
+  }
+
   size_t tile_count() const { return n_; }
   bool present(size_t i) const { return slots_[i].present; }
   size_t bytes_resident() const { return resident_.load(std::memory_order_relaxed); }
@@ -217,6 +243,8 @@ class LazyTiles {
   size_t n_;
   std::unique_ptr<Slot[]> slots_;
   std::atomic<size_t> resident_{0};
+  // The gather reads the pointer's bytes as a plain 64-bit word.
+  static_assert(sizeof(std::atomic<const void*>) == 8 && std::atomic<const void*>::is_always_lock_free);
 };
 
 // Seam checks shared by Surface::Create (eager, all pairs at start) and the

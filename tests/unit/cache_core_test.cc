@@ -18,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include "core/heights_avx2.h"
 #include "core/surface.h"
 #include "core/tile_cache.h"
 #include "unit/random_terrain.h"
@@ -352,6 +353,47 @@ TEST(CacheCoreTest, OneBatchThroughTheWorldPinsAtMostTheBudget) {
   // Budget (2) + the tile being loaded + one evicted but not yet reclaimed.
   EXPECT_LE(w.provider->peak_live_bytes.load(), int64_t(4 * w.tile_bytes));
   EXPECT_LE(w.cache->stats().bytes_retired, 2 * w.tile_bytes);
+}
+
+// A tile read by the vector batch kernel (which reads the slots itself, not
+// through LazyTiles::Get) is used as far as the LRU and the hit count go.
+TEST(CacheCoreTest, TilesReadByEitherBatchKernelCountAsRecentlyUsed) {
+  for (const bool vector : {true, false}) {
+    SCOPED_TRACE(vector ? "vector kernel" : "scalar kernel");
+    if (vector && !detail::VectorBatchKernelActive()) continue;
+    detail::SetVectorBatchKernel(vector);
+    World w = MakeWorld(2, 33, 2, 31);  // tiles 0 1 / 2 3, budget 2
+    const Bounds b = w.eager.bounds();
+    const double dx = (b.max_x - b.min_x) / 2, dz = (b.max_z - b.min_z) / 2;
+    std::mt19937_64 rng(4);
+    std::uniform_real_distribution<double> inside(0.05, 0.95);
+    auto points_in = [&](int tile_row, int tile_col, int count) {
+      std::vector<Point2> pts;
+      for (int i = 0; i < count; ++i) {
+        pts.push_back({b.min_x + (tile_col + inside(rng)) * dx, b.max_z - (tile_row + inside(rng)) * dz});
+      }
+      return pts;
+    };
+    auto ask = [&](const std::vector<Point2>& pts) {
+      std::vector<double> got(pts.size()), want(pts.size());
+      w.lazy.Heights(pts, got);
+      w.eager.Heights(pts, want);
+      for (size_t i = 0; i < pts.size(); ++i) ASSERT_TRUE(SameAnswer(got[i], want[i])) << i;
+    };
+    ask(points_in(0, 1, 8));  // loads tile 1
+    ask(points_in(0, 0, 8));  // loads tile 0: tile 1 is now the least recently used
+    const uint64_t hits_before = w.cache->stats().hits;
+    ask(points_in(0, 1, 1024));  // tile 1 again, resident: two chunks of 512
+    // One hit a tile switch (scalar), or one a run of one tile in a chunk (vector).
+    EXPECT_GE(w.cache->stats().hits - hits_before, 1u);
+    EXPECT_LE(w.cache->stats().hits - hits_before, 2u);
+    EXPECT_EQ(w.provider->calls.load(), 2);
+    ask(points_in(1, 0, 8));  // loads tile 2: the budget evicts tile 0, not tile 1
+    EXPECT_TRUE(w.lazy.lazy_tiles()->resident(1));
+    EXPECT_FALSE(w.lazy.lazy_tiles()->resident(0));
+    EXPECT_TRUE(w.lazy.lazy_tiles()->resident(2));
+  }
+  detail::SetVectorBatchKernel(true);
 }
 
 TEST(CacheCoreTest, DestroyingALazySurfaceReleasesItsTiles) {

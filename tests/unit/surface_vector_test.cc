@@ -3,7 +3,9 @@
 // kernel takes, every triangulation, tile steps that are and are not powers
 // of two, holes and no-data; and, called directly, it answers interior points
 // itself (so the comparison is not between the scalar kernel and itself) and
-// hands edge, hole and invalid points back.
+// hands edge, hole and invalid points back. Lazy surfaces (--cache-mb) take it
+// too, reading the cache's slots: the same doubles as the eager scalar kernel,
+// with a budget that holds every tile and with one that holds a single tile.
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -17,6 +19,7 @@
 
 #include "core/heights_avx2.h"
 #include "core/surface.h"
+#include "core/tile_cache.h"
 #include "unit/random_terrain.h"
 
 namespace terrain::testing {
@@ -240,6 +243,115 @@ TEST(SurfaceVector, EightBitTileIsNeverReadOutsideItsBytes) {
     std::vector<uint32_t> deferred(points.size());
     EXPECT_EQ(detail::HeightsVector(v, points.data(), points.size(), out.data(), deferred.data()), points.size() % 4);
   }
+}
+
+// Lends the world's own tiles (a Tile shares its samples) to a lazy surface.
+class LendingProvider final : public TileProvider {
+ public:
+  explicit LendingProvider(const std::vector<std::optional<Tile>>& tiles) : tiles_(tiles) {}
+  Result<Tile> Load(size_t i) const override { return *tiles_[i]; }
+  size_t TileBytes(size_t i) const override { return tiles_[i] ? tiles_[i]->byte_size() : 0; }
+
+ private:
+  std::vector<std::optional<Tile>> tiles_;
+};
+
+Surface LazyOf(const World& w, size_t budget_bytes) {
+  std::vector<bool> present;
+  for (const auto& t : w.tiles) present.push_back(t.has_value());
+  Result<Surface> lazy = Surface::CreateLazy(w.spec, w.surface.sample_type(), present,
+                                             std::make_shared<LendingProvider>(w.tiles),
+                                             std::make_shared<TileCache>(budget_bytes));
+  EXPECT_TRUE(lazy.ok()) << lazy.status().message();
+  return std::move(lazy).value();
+}
+
+TEST(SurfaceVector, LazyBatchWithTheVectorKernelEqualsTheEagerScalarKernel) {
+  if (!detail::VectorBatchKernelActive()) GTEST_SKIP() << "this CPU has no AVX2";
+  uint64_t seed = 500;
+  for (const WorldCase& wc : AllCases()) {
+    SCOPED_TRACE(Describe(wc));
+    const World w = MakeWorld(wc, seed++);
+    std::vector<double> want(w.points.size());
+    detail::SetVectorBatchKernel(false);
+    w.surface.Heights(w.points, want);
+    detail::SetVectorBatchKernel(true);
+    const size_t tile_bytes = w.tiles.front()->byte_size();
+    for (const size_t budget_tiles : {size_t(1), w.tiles.size()}) {
+      SCOPED_TRACE("budget of " + std::to_string(budget_tiles) + " tiles");
+      const Surface lazy = LazyOf(w, budget_tiles * tile_bytes);
+      // Twice: first with nothing resident (the scalar kernel loads), then warm.
+      for (int pass = 0; pass < 2; ++pass) {
+        std::vector<double> got(w.points.size(), 3.0);
+        lazy.Heights(w.points, got);
+        for (size_t i = 0; i < w.points.size(); ++i) {
+          ASSERT_TRUE(SameAnswer(got[i], want[i])) << "pass " << pass << ", point " << i << " (" << w.points[i].x
+                                                   << ", " << w.points[i].z << "): lazy " << got[i] << ", eager "
+                                                   << want[i];
+        }
+      }
+    }
+  }
+}
+
+// The vector kernel itself on a lazy surface's slots: it answers points on
+// resident tiles, names the tile each read, and leaves the points on tiles not
+// resident (and holes) to the scalar kernel.
+TEST(SurfaceVector, OnLazySlotsTheVectorKernelAnswersResidentTilesAndDefersTheRest) {
+  if (!detail::VectorBatchKernelActive()) GTEST_SKIP() << "this CPU has no AVX2";
+  const WorldCase wc{SampleType::kU16, true, Triangulation::kAlternating, false, Layout(4, 3, 17, 9), false, false};
+  const World w = MakeWorld(wc, 77);
+  const Surface lazy = LazyOf(w, w.tiles.size() * w.tiles.front()->byte_size());
+  std::vector<const void*> tile_data;
+  detail::GridBatchView v = ViewOf(w, tile_data);
+  v.tiles = lazy.lazy_tiles()->slot_pointers();
+  v.tile_stride = int64_t(LazyTiles::slot_stride());
+  ASSERT_TRUE(detail::VectorKernelSupports(v));
+  const size_t n = w.points.size();
+  std::vector<double> out(n);
+  std::vector<uint32_t> deferred(n), used(n);
+  auto tile_of = [&](const Point2& p) {
+    const CellPoint c = lazy.Locate(p.x, p.z);
+    return uint32_t(c.row / (wc.layout.tile_height - 1) * wc.layout.tile_cols + c.col / (wc.layout.tile_width - 1));
+  };
+  {
+    ReadSection section;
+    EXPECT_EQ(detail::HeightsVector(v, w.points.data(), n, out.data(), deferred.data(), used.data()), n)
+        << "nothing is resident yet";
+  }
+  for (size_t i = 0; i < n; ++i) ASSERT_EQ(used[i], LazyTiles::kNoTile) << "point " << i;
+  // Tiles 0..5 resident (the first two tile rows), the rest not.
+  std::vector<Point2> warm;
+  for (const Point2& p : w.points) {
+    const CellPoint c = lazy.Locate(p.x, p.z);
+    if (c.status == QueryStatus::kOk && tile_of(p) < 6) warm.push_back(p);
+  }
+  std::vector<double> ignored(warm.size());
+  lazy.Heights(warm, ignored);
+  for (size_t t = 0; t < w.tiles.size(); ++t) ASSERT_EQ(lazy.lazy_tiles()->resident(t), t < 6) << "tile " << t;
+  size_t n_deferred;
+  {
+    ReadSection section;
+    n_deferred = detail::HeightsVector(v, w.points.data(), n, out.data(), deferred.data(), used.data());
+  }
+  std::vector<bool> is_deferred(n, false);
+  for (size_t j = 0; j < n_deferred; ++j) is_deferred[deferred[j]] = true;
+  size_t answered = 0;
+  for (size_t i = 0; i < n; ++i) {
+    if (is_deferred[i]) {
+      ASSERT_EQ(used[i], LazyTiles::kNoTile) << "point " << i;
+      continue;
+    }
+    ++answered;
+    ASSERT_LT(tile_of(w.points[i]), 6u) << "point " << i << " answered from a tile not resident";
+    ASSERT_EQ(used[i], tile_of(w.points[i])) << "point " << i;
+    const HeightQuery single = w.surface.Height(w.points[i].x, w.points[i].z);
+    ASSERT_EQ(single.status, QueryStatus::kOk) << "point " << i;
+    ASSERT_TRUE(SameAnswer(out[i], single.height)) << "point " << i;
+  }
+  // Half the tiles are resident and most points interior: about half answered.
+  EXPECT_GT(answered, 1000u);
+  EXPECT_LT(answered, 2200u);
 }
 
 TEST(SurfaceVector, HandComputedCellOfOneTile) {
