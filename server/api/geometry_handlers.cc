@@ -368,7 +368,7 @@ ApiResponse HandleRaycast(const Terrain& terrain, const ApiRequest& request, con
     out.reserve(32 + rays.size() * 140);
     out += "{\"hits\":[";
     std::vector<RayHit> hits(rays.size());
-    ParallelFor(rays.size(), [&](size_t i) { hits[i] = CastRay(terrain.surface, rays[i]); });
+    ParallelFor(rays.size(), [&](size_t i) { hits[i] = CastRay(terrain.surface, rays[i], terrain.frame.get()); });
     for (size_t i = 0; i < rays.size(); ++i) {
       const RayHit& h = hits[i];
       if (i) out += ',';

@@ -30,8 +30,8 @@ bool GetCellFaces(const Surface& surface, int64_t row, int64_t col, CellFacePair
   return true;
 }
 
-Vec3 FaceNormal(const CellFace& face, const GridFrame& frame) {
-  const auto n = FaceNormalFromSlopes(face.dy_ds, face.dy_dt, frame.spacing_x, frame.spacing_z);
+Vec3 FaceNormal(const CellFace& face, const GridFrame& frame, MetricScale scale) {
+  const auto n = FaceNormalFromSlopes(face.dy_ds, face.dy_dt, frame.spacing_x * scale.x, frame.spacing_z * scale.z);
   return {n[0], n[1], n[2]};
 }
 

@@ -31,7 +31,7 @@ struct CellFacePair {
 bool GetCellFaces(const Surface& surface, int64_t row, int64_t col, CellFacePair* out);
 
 // The unit normal of a face, y up: the same numbers SurfaceAt gives for a
-// point on that face (FaceNormalFromSlopes).
-Vec3 FaceNormal(const CellFace& face, const GridFrame& frame);
+// point on that face with the same metric scale (FaceNormalFromSlopes).
+Vec3 FaceNormal(const CellFace& face, const GridFrame& frame, MetricScale scale = {});
 
 }  // namespace terrain

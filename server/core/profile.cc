@@ -14,17 +14,40 @@ struct Sample {
   ProfileSampleKind kind;
 };
 
+// The part [*u_lo, *u_hi] of the segment from (c0, d0) by (dc, dd) in cell
+// space that lies on the grid, 0 <= c <= max_c and 0 <= d <= max_d (cell
+// edges exist only there). False when no part does.
+bool ClipToGrid(double c0, double d0, double dc, double dd, double max_c, double max_d, double* u_lo, double* u_hi) {
+  *u_lo = 0;
+  *u_hi = 1;
+  auto clip = [&](double p0, double dp, double max) {
+    if (dp == 0) return p0 >= 0 && p0 <= max;
+    double enter = -p0 / dp, leave = (max - p0) / dp;
+    if (enter > leave) std::swap(enter, leave);
+    *u_lo = std::max(*u_lo, enter);
+    *u_hi = std::min(*u_hi, leave);
+    return *u_lo <= *u_hi;
+  };
+  return clip(c0, dc, max_c) && clip(d0, dd, max_d);
+}
+
 // Parameters u in (0, 1) where the segment from (c0, d0) by (dc, dd) in cell
-// space crosses an integer value of a*c + b*d. False, emitting nothing, when
-// there would be more than `limit` crossings.
+// space crosses an integer value of a*c + b*d, looked for on its part
+// [u_lo, u_hi] on the grid (so the values stay small enough to count in
+// doubles). False, emitting nothing, when there would be more than `limit`.
 template <typename Emit>
-bool Crossings(double c0, double d0, double dc, double dd, double a, double b, size_t limit, Emit&& emit) {
+bool Crossings(double c0, double d0, double dc, double dd, double a, double b, double u_lo, double u_hi, size_t limit,
+               Emit&& emit) {
   const double v0 = a * c0 + b * d0, dv = a * dc + b * dd;
   if (dv == 0) return true;
-  const double lo = std::min(v0, v0 + dv), hi = std::max(v0, v0 + dv);
-  if (hi - lo > double(limit)) return false;
-  // Integers strictly between the endpoints (the endpoints are vertices).
-  for (double k = std::floor(lo) + 1; k < hi; k += 1) emit((k - v0) / dv);
+  const double v_lo = a * (c0 + u_lo * dc) + b * (d0 + u_lo * dd), v_hi = a * (c0 + u_hi * dc) + b * (d0 + u_hi * dd);
+  const double lo = std::ceil(std::min(v_lo, v_hi)), hi = std::floor(std::max(v_lo, v_hi));
+  if (hi - lo + 1 > double(limit)) return false;
+  // Strictly inside the segment: its endpoints are vertices.
+  for (double k = lo; k <= hi; k += 1) {
+    const double u = (k - v0) / dv;
+    if (u > 0 && u < 1) emit(u);
+  }
   return true;
 }
 
@@ -99,14 +122,21 @@ Result<std::vector<ProfileSample>> Profile(const Surface& surface, const Profile
       auto emit = [&](double u) {
         samples.push_back({starts[i] + u * len, a.x + u * (b.x - a.x), a.z + u * (b.z - a.z), ProfileSampleKind::kCellEdge});
       };
-      const size_t limit = r.max_samples;
+      double u_lo, u_hi;
+      if (!ClipToGrid(c0, d0, dc, dd, double(surface.cols() - 1), double(surface.rows() - 1), &u_lo, &u_hi)) continue;
+      // Each family may add what the limit leaves, so a request past it
+      // fails before it fills memory.
+      auto crossings = [&](double a, double b) {
+        const size_t left = r.max_samples > samples.size() ? r.max_samples - samples.size() : 0;
+        return Crossings(c0, d0, dc, dd, a, b, u_lo, u_hi, left, emit);
+      };
       // Column lines, row lines, then the diagonals: B-C lies on
       // c + d = col + row + 1, A-D on c - d = col - row; a diagonal crossing
       // is kept only in a cell split that way.
-      bool bounded = Crossings(c0, d0, dc, dd, 1, 0, limit, emit) && Crossings(c0, d0, dc, dd, 0, 1, limit, emit);
+      bool bounded = crossings(1, 0) && crossings(0, 1);
       const size_t first_diagonal = samples.size();
-      bounded = bounded && Crossings(c0, d0, dc, dd, 1, 1, limit, emit) && Crossings(c0, d0, dc, dd, 1, -1, limit, emit);
-      if (!bounded || samples.size() > r.max_samples) {
+      bounded = bounded && crossings(1, 1) && crossings(1, -1);
+      if (!bounded) {
         return ResourceExhausted("the exact profile crosses more than " + std::to_string(r.max_samples) +
                                " cell edges; shorten the path");
       }
@@ -128,7 +158,9 @@ Result<std::vector<ProfileSample>> Profile(const Surface& surface, const Profile
   std::vector<ProfileSample> out;
   out.reserve(samples.size());
   for (const Sample& s : samples) {
-    if (!out.empty() && std::fabs(out.back().distance - s.distance) <= 1e-12 * std::max(1.0, total)) {
+    // Coincident within rounding of distances this large (not of the whole
+    // path's length: a short first segment of a long path is not rounding).
+    if (!out.empty() && std::fabs(out.back().distance - s.distance) <= 1e-12 * std::max(1.0, s.distance)) {
       // Merge coincident samples; a vertex outranks the others.
       if (s.kind == ProfileSampleKind::kVertex) {
         out.back().kind = s.kind;

@@ -11,8 +11,10 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Barycentric slack, so a ray along an edge or through a vertex still hits
-// one of the faces that share it.
-constexpr double kEdgeSlack = 1e-12;
+// one of the faces that share it; as wide as Surface::Height's tolerance at
+// grid lines and the grid's edge, so a ray down at a point Height answers
+// hits there too.
+constexpr double kEdgeSlack = Surface::kBoundsEpsilonCells;
 
 // Moller-Trumbore, two-sided. Returns t of the hit or +inf.
 double IntersectFace(const CellFace& face, Vec3 origin, Vec3 dir) {
@@ -47,7 +49,7 @@ bool AllFinite(const std::array<double, 3>& v) {
 
 }  // namespace
 
-RayHit CastRay(const Surface& surface, const Ray& ray) {
+RayHit CastRay(const Surface& surface, const Ray& ray, const GeoFrame* geo) {
   RayHit result;
   const Vec3 o{ray.origin[0], ray.origin[1], ray.origin[2]};
   // Work with the unit direction (scaled first, so a direction of 1e-300 or
@@ -59,7 +61,8 @@ RayHit CastRay(const Surface& surface, const Ray& ray) {
     result.status = QueryStatus::kInvalid;
     return result;
   }
-  const Vec3 scaled = (1.0 / largest) * raw;
+  // Divided, not multiplied by 1 / largest: that overflows for a subnormal largest.
+  const Vec3 scaled{raw.x / largest, raw.y / largest, raw.z / largest};
   const Vec3 dir = (1.0 / Length(scaled)) * scaled;
   const double len = 1.0;
   if (std::isnan(surface.max_height())) return result;  // no data anywhere
@@ -82,9 +85,16 @@ RayHit CastRay(const Surface& surface, const Ray& ray) {
     return result;
   }
 
-  // 2-D DDA from the clipped entry point.
-  const double c_in = std::clamp(c0 + t0 * dc, 0.0, max_c);
-  const double d_in = std::clamp(d0 + t0 * dd, 0.0, max_d);
+  // 2-D DDA from the clipped entry point. A ray whose cell coordinates do
+  // not stay finite (an origin near the largest double on a grid finer than
+  // one unit) can be walked by no cell index: it misses.
+  const double c_enter = c0 + t0 * dc, d_enter = d0 + t0 * dd;
+  if (!std::isfinite(t0) || !std::isfinite(c0) || !std::isfinite(d0) || !std::isfinite(c_enter) ||
+      !std::isfinite(d_enter)) {
+    return result;
+  }
+  const double c_in = std::clamp(c_enter, 0.0, max_c);
+  const double d_in = std::clamp(d_enter, 0.0, max_d);
   int64_t col = std::min(int64_t(std::floor(c_in)), surface.cols() - 2);
   int64_t row = std::min(int64_t(std::floor(d_in)), surface.rows() - 2);
   const int step_c = dc > 0 ? 1 : (dc < 0 ? -1 : 0);
@@ -95,27 +105,59 @@ RayHit CastRay(const Surface& surface, const Ray& ray) {
   const double delta_c = step_c ? 1.0 / std::fabs(dc) : kInf;
   const double delta_d = step_d ? 1.0 / std::fabs(dd) : kInf;
 
-  while (true) {
+  // The first hit in a cell, kept in `best` if nearer than what it holds.
+  struct Hit {
+    double t = kInf;
+    CellFace face{};
+  };
+  auto try_cell = [&](int64_t r, int64_t c, Hit* best) {
     CellFacePair faces;
-    if (GetCellFaces(surface, row, col, &faces)) {
-      const Vec3 rel{o.x - faces.anchor_x, o.y, o.z - faces.anchor_z};
-      double best = kInf;
-      const CellFace* best_face = nullptr;
-      for (const CellFace* face : {&faces.first, &faces.second}) {
-        if (!face->has_data) continue;
-        const double t = IntersectFace(*face, rel, dir);
-        if (t >= 0.0 && t <= ray.max_distance / len && t < best) {
-          best = t;
-          best_face = face;
+    if (!GetCellFaces(surface, r, c, &faces)) return;
+    const Vec3 rel{o.x - faces.anchor_x, o.y, o.z - faces.anchor_z};
+    for (const CellFace* face : {&faces.first, &faces.second}) {
+      if (!face->has_data) continue;
+      const double t = IntersectFace(*face, rel, dir);
+      if (t >= 0.0 && t <= ray.max_distance / len && t < best->t) *best = {t, *face};
+    }
+  };
+  // A ground track along a grid line (within Height's tolerance) runs between
+  // two rows or columns of cells, and the faces on both sides reach it: where
+  // the walked cell is a hole, the other side may still be drawn there.
+  auto lines_touched = [&](double v, bool along, int64_t walked, int64_t last, int64_t out[2]) {
+    const double line = std::round(v);
+    if (!along || !(std::fabs(v - line) <= Surface::kBoundsEpsilonCells)) {
+      out[0] = walked;
+      return 1;
+    }
+    int n = 0;
+    for (const double cell : {line - 1, line}) {
+      if (cell >= 0 && cell <= double(last)) out[n++] = int64_t(cell);
+    }
+    return n;
+  };
+  int64_t near_rows[2], near_cols[2];
+  const bool track_along_row_line = dd == 0.0, track_along_col_line = dc == 0.0;
+
+  while (true) {
+    Hit best;
+    try_cell(row, col, &best);
+    if (std::isinf(best.t) && (track_along_row_line || track_along_col_line)) {
+      const int n_rows = lines_touched(d_in, track_along_row_line, row, surface.rows() - 2, near_rows);
+      const int n_cols = lines_touched(c_in, track_along_col_line, col, surface.cols() - 2, near_cols);
+      for (int i = 0; i < n_rows; ++i) {
+        for (int j = 0; j < n_cols; ++j) {
+          if (near_rows[i] != row || near_cols[j] != col) try_cell(near_rows[i], near_cols[j], &best);
         }
       }
-      if (best_face != nullptr) {
-        result.hit = true;
-        result.position = {o.x + best * dir.x, o.y + best * dir.y, o.z + best * dir.z};
-        result.distance = best * len;
-        result.normal = FaceNormal(*best_face, f).array();
-        return result;
-      }
+    }
+    if (!std::isinf(best.t)) {
+      const double t = best.t + 0.0;  // not -0: a ray from on the surface is 0 away
+      result.hit = true;
+      result.position = {o.x + t * dir.x, o.y + t * dir.y, o.z + t * dir.z};
+      result.distance = t * len;
+      result.normal = FaceNormal(best.face, f, geo ? geo->ScaleAt(result.position[0], result.position[2])
+                                                   : MetricScale{}).array();
+      return result;
     }
     // Step into the next cell along the ground track.
     double t_next;

@@ -15,6 +15,7 @@
 #include <array>
 #include <limits>
 
+#include "core/geo_frame.h"
 #include "core/surface.h"
 
 namespace terrain {
@@ -33,6 +34,8 @@ struct RayHit {
   std::array<double, 3> normal{};    // of the face hit, unit, ny > 0
 };
 
-RayHit CastRay(const Surface& surface, const Ray& ray);
+// `geo`, the terrain's frame if it has one: normals are then in metres at
+// the hit (on a geographic grid, degrees are not metres), as SurfaceAt's are.
+RayHit CastRay(const Surface& surface, const Ray& ray, const GeoFrame* geo = nullptr);
 
 }  // namespace terrain

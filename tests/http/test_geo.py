@@ -355,6 +355,26 @@ def test_place_slope_is_the_face_slope_in_metres(geo):
     assert abs(n[0] + gx / ln) < 1e-4 and abs(n[1] - 1 / ln) < 1e-4 and abs(n[2] + gz / ln) < 1e-4, (n, gx, gz)
 
 
+def test_raycast_normal_on_a_geographic_grid_is_the_face_normal_in_metres(geo):
+    """A ray's normal is in metres as place's is (its grid spacing is in degrees)."""
+    api, values = geo["api"], geo["dem"]
+    i, j = 200, 300  # the ABC triangle of cell (200, 300), as in the test above
+    lat, lon = LAT0 - (i + 0.25) / 1200, LON0 + (j + 0.25) / 1200
+    placed = ok_json(api.post("/v1/terrains/jacksboro/place", json={"objects": [{"lat": lat, "lon": lon}]}))
+    x, y, z = placed["placements"][0]["position"]
+    ray = {"origin": [x, y + 500, z], "direction": [0, -1, 0]}
+    hit = ok_json(api.post("/v1/terrains/jacksboro/raycast", json={"rays": [ray]}))["hits"][0]
+    assert hit["hit"], hit
+    assert abs(hit["position"][1] - y) < 1e-6, (hit, y)
+    sx, sz = metres_per_degree(lat)
+    ha, hb, hc = values[i * DEM_COLS + j], values[i * DEM_COLS + j + 1], values[(i + 1) * DEM_COLS + j]
+    gx, gz = (hb - ha) / (CELL * sx), (ha - hc) / (CELL * sz)
+    ln = math.sqrt(1 + gx * gx + gz * gz)
+    n = hit["normal"]
+    assert abs(n[0] + gx / ln) < 1e-4 and abs(n[1] - 1 / ln) < 1e-4 and abs(n[2] + gz / ln) < 1e-4, (n, gx, gz)
+    assert max(abs(a - b) for a, b in zip(n, placed["placements"][0]["normal"])) < 1e-9
+
+
 def test_place_both_xz_and_lat_lon_is_400(geo):
     r = geo["api"].post("/v1/terrains/jacksboro/place", json={"objects": [{"lat": 36.6, "lon": -84.2, "x": -84.2}]})
     assert_error(r, 400, "invalid_parameter")

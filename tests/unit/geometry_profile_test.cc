@@ -320,6 +320,59 @@ TEST(ProfileExact, OneCellCrossingTheDiagonal) {
   EXPECT_NEAR((*par_ad)[1].distance, 0.5 * std::hypot(0.5, 0.5), 1e-12);
 }
 
+// Cell edges exist only on the grid: a path that starts and ends far outside
+// gets the crossings of the grid's lines and diagonals, none outside (they
+// would only be null heights), and a path nowhere near it gets none at all,
+// however far out it lies (at 1e19 a step of one no longer moves a double).
+TEST(ProfileExact, CrossingsAreThoseOnTheGridOnly) {
+  const Surface s = Flat(11);  // x, z in [-5, 5], 10 x 10 cells, bc
+  ProfileRequest r;
+  const std::vector<Point2> across = {{-20, 0.5}, {20, 0.5}};  // d = 4.5 all along
+  r.path = across;
+  r.samples = 2;
+  r.exact = true;
+  const Result<std::vector<ProfileSample>> out = Profile(s, r);
+  ASSERT_TRUE(out.ok()) << out.status().message();
+  size_t edges = 0;
+  for (const ProfileSample& p : *out) {
+    if (p.kind != ProfileSampleKind::kCellEdge) continue;
+    ++edges;
+    EXPECT_GE(p.x, -5 - 1e-12);
+    EXPECT_LE(p.x, 5 + 1e-12);
+    EXPECT_EQ(p.height, 2.0) << "at x " << p.x;
+  }
+  // The 11 column lines c = 0..10 (the grid's edges included) and the 10
+  // B-C diagonals c + d = 5..14 of the cells the row of d = 4.5 passes.
+  EXPECT_EQ(edges, 21u);
+
+  const std::vector<Point2> far = {{1e19, 0}, {1.000000000001e19, 0}};
+  r.path = far;
+  r.samples = 0;
+  r.spacing = 1e8;
+  const Result<std::vector<ProfileSample>> away = Profile(s, r);
+  ASSERT_TRUE(away.ok()) << away.status().message();
+  for (const ProfileSample& p : *away) EXPECT_NE(p.kind, ProfileSampleKind::kCellEdge);
+  EXPECT_EQ(away->size(), 2u);  // 1e7 long at a spacing of 1e8: the two vertices (the sample at 0 merges)
+}
+
+// Samples merge when their distances agree to rounding, judged at their own
+// size: a short first segment of a very long path keeps both its vertices.
+TEST(ProfileSamples, AShortSegmentOfALongPathKeepsItsVertices) {
+  const Surface s = Flat(21);
+  const std::vector<Point2> path = {{0, 0}, {10, 0}, {1e13, 0}};
+  ProfileRequest r;
+  r.path = path;
+  r.samples = 2;
+  const Result<std::vector<ProfileSample>> out = Profile(s, r);
+  ASSERT_TRUE(out.ok()) << out.status().message();
+  ASSERT_EQ(out->size(), 3u);
+  EXPECT_EQ((*out)[0].x, 0.0);
+  EXPECT_EQ((*out)[0].distance, 0.0);
+  EXPECT_EQ((*out)[1].x, 10.0);
+  EXPECT_EQ((*out)[1].distance, 10.0);
+  EXPECT_EQ((*out)[2].x, 1e13);
+}
+
 // ---------------------------------------------------------------------------
 // Errors.
 

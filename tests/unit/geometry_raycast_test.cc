@@ -639,5 +639,77 @@ TEST(RaycastHand, VerticalRaysAgreeWithHeightEverywhereOnAGrid) {
   }
 }
 
+// The same on worlds with holes (a missing tile, no-data samples), where a
+// vertical ray on a grid line walks one of the two cells beside it: a hit
+// exactly where Height answers, at its height, also on the hole's edges, and
+// also just outside the grid's edge, within Height's tolerance of it.
+TEST(RaycastHand, VerticalRaysAgreeWithHeightOnHoleEdgesAndJustOutsideTheEdge) {
+  for (const size_t world : {size_t(8), size_t(9), size_t(6)}) {
+    for (Triangulation tri : {Triangulation::kBC, Triangulation::kAD, Triangulation::kAlternating}) {
+      SCOPED_TRACE(std::string(kWorlds[world].name) + " " + TriangulationName(tri));
+      std::string error;
+      const World w = MakeWorld(kWorlds[world], tri, 17, &error);
+      ASSERT_TRUE(w.surface.has_value()) << error;
+      const GridFrame& f = w.spec.frame;
+      const int64_t rows = w.surface->rows(), cols = w.surface->cols();
+      // Just outside the west and south edges by 0.4e-9 cells, inside Height's tolerance.
+      const double out_c = -0.4e-9, out_d = double(rows - 1) + 0.4e-9;
+      int hits = 0;
+      for (int64_t i = -1; i <= 2 * (rows - 1); ++i) {
+        for (int64_t j = -1; j <= 2 * (cols - 1); ++j) {
+          if (i == -1 && j == -1) continue;
+          const double c = j == -1 ? out_c : 0.5 * double(j), d = i == -1 ? out_d : 0.5 * double(i);
+          const double x = f.origin_x + c * f.spacing_x, z = f.origin_z - d * f.spacing_z;
+          const HeightQuery q = w.surface->Height(x, z);
+          const RayHit down = CastRay(*w.surface, Ray{{x, w.max_h + 3, z}, {0, -1, 0}, kInf});
+          ASSERT_EQ(down.hit, q.status == QueryStatus::kOk) << "at cell (" << c << ", " << d << "): height "
+                                                            << QueryStatusName(q.status);
+          if (!down.hit) continue;
+          ++hits;
+          EXPECT_NEAR(down.position[1], q.height, 1e-9 * w.max_abs_h) << "at cell (" << c << ", " << d << ")";
+        }
+      }
+      EXPECT_GT(hits, 20);
+    }
+  }
+}
+
+// A direction whose largest component is subnormal is still a direction:
+// the same hit as the unit one.
+TEST(RaycastInvalid, SubnormalDirectionHitsAsTheUnitOne) {
+  const Surface s = HandSurface(std::vector<double>(9, 5.0));
+  for (const std::array<double, 3> d : {std::array<double, 3>{0, -1e-320, 0}, std::array<double, 3>{0, -1e-310, 0},
+                                        std::array<double, 3>{1e-309, -1e-309, 0}, std::array<double, 3>{0, -5e-324, 0}}) {
+    SCOPED_TRACE(d[0]);
+    SCOPED_TRACE(d[1]);
+    const RayHit h = CastRay(s, Ray{{-0.9, 5.8, 0.5}, d, kInf});
+    EXPECT_EQ(h.status, QueryStatus::kOk);
+    ASSERT_TRUE(h.hit);
+    EXPECT_NEAR(h.position[1], 5.0, 1e-12);
+    EXPECT_NEAR(h.distance, d[0] == 0 ? 0.8 : 0.8 * std::sqrt(2.0), 1e-12);
+  }
+}
+
+// Cell coordinates that overflow (an origin near the largest double on a
+// grid finer than one unit, no max_distance) cannot be walked: a miss, not a
+// NaN turned into a cell index (UBSan's "signed integer overflow" before).
+// A ray from on the surface is 0 away, not -0.
+TEST(RaycastInvalid, CellCoordinatesThatOverflowMissAndDistanceZeroIsPositive) {
+  SurfaceSpec spec;
+  spec.layout = Layout(1, 1, 3, 3);
+  spec.frame = {-0.001, 0.001, 0.001, 0.001};
+  spec.encoding.normalize = false;
+  const Surface fine = std::move(*Surface::Create(spec, {MakeTile(SampleType::kF32, 3, 3, std::vector<double>(9, 5.0), "fine")}));
+  const RayHit far = CastRay(fine, Ray{{-1.7976931348623157e308, 1e300, -1.6179238213760842e308}, {1, -1e-300, 1}, kInf});
+  EXPECT_EQ(far.status, QueryStatus::kOk);
+  EXPECT_FALSE(far.hit);
+  const RayHit below = CastRay(fine, Ray{{0, 0, 0}, {0, 5e-324, 1}, kInf});
+  EXPECT_EQ(below.status, QueryStatus::kOk);
+  const RayHit on = CastRay(fine, Ray{{0.0004, 5, -0.0003}, {0, -1, 0}, kInf});
+  ASSERT_TRUE(on.hit);
+  EXPECT_EQ(on.distance, 0.0);
+  EXPECT_FALSE(std::signbit(on.distance));
+}
+
 }  // namespace
 }  // namespace terrain::testing::geo
