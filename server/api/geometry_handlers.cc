@@ -39,14 +39,42 @@ std::optional<ApiError> CheckJsonType(std::string_view content_type) {
                       " (with curl, add -H 'Content-Type: application/json')"};
 }
 
-// Parses the body as one JSON object (no DOM recursion limits are hit:
-// nlohmann's parser is iterative, and the body size is capped upstream).
+// Arrays and objects nested deeper than this are refused: nlohmann's parser
+// and destructor are iterative, but dump() (an echoed id) recurses, and a
+// 200 KB body of brackets overflowed the stack.
+constexpr int kMaxJsonDepth = 128;
+
+// The deepest nesting of arrays and objects in `text`, outside strings.
+int NestingDepth(std::string_view text) {
+  int depth = 0, deepest = 0;
+  bool in_string = false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') ++i;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      deepest = std::max(deepest, ++depth);
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return deepest;
+}
+
+// Parses the body as one JSON object (the body size is capped upstream, and
+// its nesting here).
 json ParseObject(std::string_view body) {
   json doc;
   try {
     doc = json::parse(body.begin(), body.end());
   } catch (const json::parse_error& e) {
     throw BodyError{{ErrorCode::kInvalidJson, std::string("malformed JSON: ") + e.what()}};
+  }
+  if (NestingDepth(body) > kMaxJsonDepth) {
+    Invalid("the body nests arrays and objects more than " + std::to_string(kMaxJsonDepth) + " levels deep");
   }
   if (!doc.is_object()) Invalid("the body must be a JSON object");
   return doc;
@@ -264,10 +292,23 @@ ApiResponse HandlePlace(const Terrain& terrain, const ApiRequest& request, const
       if (r.max_slope_deg < 0 || r.max_slope_deg > 90) Invalid(where + ".max_slope_deg must be from 0 to 90");
       if (const auto a = o.find("align"); a != o.end() && !a->is_null()) {
         if (!a->is_string() || (*a != "up" && *a != "normal")) {
-          Invalid(where + ".align must be \"up\" or \"normal\", got " + a->dump());
+          Invalid(where + ".align must be \"up\" or \"normal\", got " +
+                  (a->is_string() ? JsonQuote(a->get<std::string>()) : std::string("a ") + a->type_name()));
         }
         r.align_to_normal = *a == "normal";
       }
+    }
+    // Discs are checked one by one (kDiscTooLarge); many large ones together
+    // would still hold the cores for minutes.
+    int64_t disc_cells = 0;
+    for (const PlacementRequest& r : requests) {
+      disc_cells += std::min(DiscCells(terrain.surface, r.x, r.z, r.radius, r.scale), kMaxDiscCells + 1);
+    }
+    if (disc_cells > kMaxRequestDiscCells) {
+      throw BodyError{{ErrorCode::kTooManyPoints,
+                       "the discs of this request cover " + std::to_string(disc_cells) + " cells in all, more than the " +
+                           std::to_string(kMaxRequestDiscCells) +
+                           " one request may; send the objects with large radii in smaller requests"}};
     }
     std::string out;
     out.reserve(64 + objects.size() * 200);

@@ -99,27 +99,57 @@ std::array<double, 4> RotationFromUp(const std::array<double, 3>& n) {
   return {n[2] / len, 0.0, -n[0] / len, w / len};
 }
 
-bool GroundUnderDisc(const Surface& surface, double x, double z, double radius, double* min_height,
-                     double* max_height, PlacementStatus* status, MetricScale scale) {
+namespace {
+
+struct CellBox {
+  int64_t col0, col1, row0, row1;
+  int64_t cells() const { return (col1 - col0 + 1) * (row1 - row0 + 1); }
+};
+
+// Cells under the disc's bounding box (half-extents rx, rz in local units),
+// clipped to the grid.
+CellBox DiscBox(const Surface& surface, double x, double z, double rx, double rz) {
   const GridFrame& f = surface.spec().frame;
-  const Bounds b = surface.bounds();
-  // The disc is round in metres; in local units its half-extents are these.
-  const double rx = radius / scale.x, rz = radius / scale.z;
-  const double slack_x = Surface::kBoundsEpsilonCells * f.spacing_x, slack_z = Surface::kBoundsEpsilonCells * f.spacing_z;
-  if (x - rx < b.min_x - slack_x || x + rx > b.max_x + slack_x || z - rz < b.min_z - slack_z ||
-      z + rz > b.max_z + slack_z) {
-    *status = PlacementStatus::kOutOfBounds;
-    return false;
-  }
-  // Cells under the disc's bounding box.
   const auto cell_range = [](double lo, double hi, int64_t cells) {
-    return std::pair<int64_t, int64_t>{std::clamp<int64_t>(int64_t(std::floor(lo)), 0, cells - 1),
-                                       std::clamp<int64_t>(int64_t(std::floor(hi)), 0, cells - 1)};
+    // Clamped as doubles first: a far disc's cell coordinate need not fit an int64.
+    const double last = double(cells - 1);
+    return std::pair<int64_t, int64_t>{int64_t(std::clamp(std::floor(lo), 0.0, last)),
+                                       int64_t(std::clamp(std::floor(hi), 0.0, last))};
   };
   const auto [col0, col1] =
       cell_range((x - rx - f.origin_x) / f.spacing_x, (x + rx - f.origin_x) / f.spacing_x, surface.cols() - 1);
   const auto [row0, row1] =
       cell_range((f.origin_z - (z + rz)) / f.spacing_z, (f.origin_z - (z - rz)) / f.spacing_z, surface.rows() - 1);
+  return {col0, col1, row0, row1};
+}
+
+// The disc's bounding box within the terrain's bounds (and their tolerance).
+bool DiscInBounds(const Surface& surface, double x, double z, double rx, double rz) {
+  const GridFrame& f = surface.spec().frame;
+  const Bounds b = surface.bounds();
+  const double slack_x = Surface::kBoundsEpsilonCells * f.spacing_x, slack_z = Surface::kBoundsEpsilonCells * f.spacing_z;
+  return x - rx >= b.min_x - slack_x && x + rx <= b.max_x + slack_x && z - rz >= b.min_z - slack_z &&
+         z + rz <= b.max_z + slack_z;
+}
+
+}  // namespace
+
+int64_t DiscCells(const Surface& surface, double x, double z, double radius, MetricScale scale) {
+  if (!(radius > 0) || !std::isfinite(radius) || !std::isfinite(x) || !std::isfinite(z)) return 0;
+  const double rx = radius / scale.x, rz = radius / scale.z;
+  return DiscInBounds(surface, x, z, rx, rz) ? DiscBox(surface, x, z, rx, rz).cells() : 0;
+}
+
+bool GroundUnderDisc(const Surface& surface, double x, double z, double radius, double* min_height,
+                     double* max_height, PlacementStatus* status, MetricScale scale) {
+  const GridFrame& f = surface.spec().frame;
+  // The disc is round in metres; in local units its half-extents are these.
+  const double rx = radius / scale.x, rz = radius / scale.z;
+  if (!DiscInBounds(surface, x, z, rx, rz)) {
+    *status = PlacementStatus::kOutOfBounds;
+    return false;
+  }
+  const auto [col0, col1, row0, row1] = DiscBox(surface, x, z, rx, rz);
   if ((col1 - col0 + 1) * (row1 - row0 + 1) > kMaxDiscCells) {
     *status = PlacementStatus::kDiscTooLarge;
     return false;
@@ -186,6 +216,11 @@ Placement Place(const Surface& surface, const PlacementRequest& r) {
   p.ground_min = p.ground_max = q.height;
   if (r.radius > 0) {
     if (!GroundUnderDisc(surface, r.x, r.z, r.radius, &p.ground_min, &p.ground_max, &p.status, r.scale)) return p;
+    // The centre is under the disc too. (A disc too small to touch a face
+    // where the centre's cell was found, on the edge tolerance or a grid
+    // line, would otherwise have no extremes at all.)
+    p.ground_min = std::min(p.ground_min, q.height);
+    p.ground_max = std::max(p.ground_max, q.height);
     ground = p.ground_max;
   }
   p.normal = q.normal;

@@ -50,6 +50,15 @@ struct Placement {
 // Most cells a disc may cover; a larger radius is kDiscTooLarge, which
 // bounds the work of one placement.
 constexpr int64_t kMaxDiscCells = 1 << 20;
+// Most cells the discs of one request may cover together (callers check it
+// with DiscCells before placing): 16 of the largest discs, about half a
+// second of one core; past it, a request of many large discs is split.
+constexpr int64_t kMaxRequestDiscCells = int64_t(16) << 20;
+
+// The cells under the bounding box of the disc of `radius` (in metres with
+// `scale`) at (x, z), clipped to the grid: the work GroundUnderDisc does
+// there. 0 for radius 0 and for input it would refuse as invalid.
+int64_t DiscCells(const Surface& surface, double x, double z, double radius, MetricScale scale = {});
 
 Placement Place(const Surface& surface, const PlacementRequest& request);
 

@@ -215,6 +215,55 @@ def test_place_huge_coordinates_do_not_fail_the_batch(api, terrains):
 # ------------------------------------------------------------------ place: radius > 0
 
 
+def test_place_request_of_many_large_discs_is_413_and_fewer_are_placed(tmp_path_factory):
+    """Each disc is bounded (kMaxDiscCells); the discs of one request are too, together."""
+    rng = random.Random(31)
+    g = tl.random_grid("discs", 1001, 1001, rng, "f32le", lo=0, hi=50, dx=1.0, dz=1.0)
+    tl.write_terrain(tmp_path_factory.mktemp("discs"), g)
+    server = tl.Server([g.manifest_path])
+    try:
+        api = Api(server)
+        disc = {"x": 0.0, "z": 0.0, "radius": 450.0}  # 900 x 900 cells: 810 000
+        r = api.post("/v1/terrains/discs/place", json={"objects": [disc] * 21})  # 17 M cells in all
+        assert r.status_code == 413, r.text[:300]
+        assert r.json()["error"]["code"] == "too_many_points"
+        assert "cells in all" in r.json()["error"]["message"]
+        r = api.post("/v1/terrains/discs/place", json={"objects": [disc] * 20})  # 16.2 M: within
+        assert r.status_code == 200, r.text[:300]
+        assert all(p["ok"] for p in r.json()["placements"])
+        # Discs that leave the terrain do no work and do not count.
+        far = {"x": 0.0, "z": 0.0, "radius": 1e300}
+        r = api.post("/v1/terrains/discs/place", json={"objects": [far] * 1000})
+        assert r.status_code == 200, r.text[:300]
+        assert {p["reason"] for p in r.json()["placements"]} == {"out_of_bounds"}
+        api.session.close()
+    finally:
+        server.cleanup()
+
+
+def test_place_tiny_disc_on_the_edge_tolerance_or_a_grid_line_is_the_centre_height(api, terrains):
+    """A disc too small to reach a face still has ground: the centre's (JSON stays finite)."""
+    g = terrains["rand"]
+    b = api.get("/v1/terrains/rand").json()["bounds"]
+    cell = g.dx
+    objects = [{"x": b["min_x"] - 0.4e-9 * cell, "z": b["min_z"] - 0.4e-9 * cell, "radius": 1e-12},
+               {"x": b["min_x"] + 3 * cell, "z": (b["min_z"] + b["max_z"]) / 2, "radius": 5e-324},
+               {"x": -5e-324, "z": 1e-9, "radius": 5e-324}]
+    r = api.post("/v1/terrains/rand/place", json={"objects": objects})
+    assert r.status_code == 200, r.text[:300]
+    for o, p in zip(objects, r.json()["placements"]):
+        h = api.get("/v1/terrains/rand/height", params={"x": repr(o["x"]), "z": repr(o["z"])})
+        if h.status_code != 200:
+            assert not p["ok"], p
+            continue
+        assert p["ok"], p
+        height = h.json()["height"]
+        # Height snaps to grid lines within 1e-9 cells and the disc's faces do not: equal to that.
+        assert p["position"][1] == p["ground_max"], p
+        assert p["ground_min"] - 1e-6 <= height <= p["ground_max"] + 1e-6, (o, p, height)
+        assert p["ground_max"] - p["ground_min"] < 1e-6, p
+
+
 def disc_extremes(grid, x, z, r, rim_samples):
     """Heights over the disc by dense sampling (every vertex inside, the rim, random interior
     points) and a rigorous bound on how far the true extremes can lie beyond them."""

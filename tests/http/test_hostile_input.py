@@ -94,6 +94,13 @@ def matrix():
         json_case("raycast: empty", "raycast", '{"rays": []}', 200, ""),
         json_case("profile: one point", "profile", '{"path": [[0, 0]]}', 400, "invalid_parameter"),
         json_case("place: 1e999", "place", '{"objects": [{"x": 1e999, "z": 0}]}', 400, "invalid_parameter"),
+        # id is any JSON value, echoed back: printing one nested this deep overflowed the stack.
+        json_case("place: deeply nested id", "place", '{"objects": [{"x": 1, "z": 1, "id": ' + deep(100_000) + "}]}",
+                  400, "invalid_parameter"),
+        json_case("place: deeply nested align", "place",
+                  '{"objects": [{"x": 1, "z": 1, "align": ' + deep(100_000) + "}]}", 400, "invalid_parameter"),
+        json_case("place: id nested 100 deep is echoed", "place",
+                  '{"objects": [{"x": 1, "z": 1, "id": ' + deep(100) + "}]}", 200, ""),
         json_case("heights binary: 17 bytes", "heights", b"\0" * 17, 400, "invalid_parameter",
                   "application/octet-stream"),
         json_case("heights binary: NaN and huge", "heights",
