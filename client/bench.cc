@@ -1,11 +1,14 @@
 // terrain-client bench: a closed-loop load generator that knows the API.
 //
-// N connections, each a thread with its own keep-alive httplib::Client, send for --duration
-// seconds (or until --requests are done) a mix of single-point GETs (/height?x=..&z=..) and, with
-// --batch-ratio R, batch POSTs of --points K points (/heights, binary or JSON). The points are
-// random and inside the terrain's bounds (GET /v1/terrains/{name}); every request text is made
-// before the clock starts, so the client's own cost is the HTTP exchange. Latencies go into a
-// log-linear histogram (relative error < 0.4 %), errors are counted by status.
+// N keep-alive connections, each with one request in flight, send for --duration seconds (or
+// until --requests are done) a mix of single-point GETs (/height?x=..&z=..) and, with
+// --batch-ratio R (1 when only --points is given), batch POSTs of --points K points (/heights,
+// binary or JSON). The epoll engine (the default for http://) drives the connections from a few
+// threads, non-blocking, as wrk does; the httplib engine (https://) runs one thread and one
+// keep-alive httplib::Client a connection. The points are random and inside the terrain's bounds
+// (GET /v1/terrains/{name}); every request text is made before the clock starts, so the client's
+// own cost is the HTTP exchange. Latencies go into a log-linear histogram (relative error
+// < 0.4 %), errors are counted by status.
 #include <httplib.h>
 
 #include <nlohmann/json.hpp>
@@ -511,6 +514,7 @@ int RunBench(const Options& o) {
   const std::string heights_path = base + "/heights";
   const bool binary = o.batch_format == "binary" && !o.lat_lon;
   const std::string content_type = binary ? "application/octet-stream" : "application/json";
+  static_assert(std::endian::native == std::endian::little, "the binary protocol is little-endian");
   std::vector<std::string> bodies;
   if (o.batch_ratio > 0) {
     const size_t pool = std::clamp<size_t>(size_t(4'000'000 / o.points), 1, 64);
@@ -754,7 +758,9 @@ int RunBench(const Options& o) {
   const uint64_t requests = all.count();
   uint64_t error_count = 0;
   for (auto& [k, v] : errors) error_count += v;
+  // rps: ok requests a second (requests_per_s, as before); all_rps counts the failed ones too.
   const double rps = double(requests - error_count) / elapsed, pps = double(points) / elapsed;
+  const double all_rps = double(requests) / elapsed;
 
   if (o.json) {
     nlohmann::json j;
@@ -773,6 +779,8 @@ int RunBench(const Options& o) {
     j["errors_by_status"] = errors;
     j["error_examples"] = examples;
     j["requests_per_s"] = rps;
+    j["ok_requests_per_s"] = rps;
+    j["total_requests_per_s"] = all_rps;
     j["points_per_s"] = pps;
     j["latency_ms"] = LatencyJson(all);
     j["single"] = {{"requests", single.count()}, {"ok", single_ok}, {"latency_ms", LatencyJson(single)}};
@@ -781,8 +789,8 @@ int RunBench(const Options& o) {
   } else {
     std::string out;
     char buf[512];
-    std::snprintf(buf, sizeof buf, "terrain-client bench: %s, terrain %s, %d connections (%s), %.2f s", server_url.c_str(),
-                  terrain.c_str(), n, engine.c_str(), elapsed);
+    std::snprintf(buf, sizeof buf, "terrain-client bench: %s, terrain %s, %d connection%s (%s), %.2f s",
+                  server_url.c_str(), terrain.c_str(), n, n == 1 ? "" : "s", engine.c_str(), elapsed);
     out += buf;
     if (o.batch_ratio > 0) {
       std::snprintf(buf, sizeof buf, ", batch ratio %g (%zu points, %s)", o.batch_ratio, o.points,
@@ -790,8 +798,9 @@ int RunBench(const Options& o) {
       out += buf;
     }
     out += "\n";
-    std::snprintf(buf, sizeof buf, "requests   %s (%s ok)   %s req/s\n", Thousands(double(requests)).c_str(),
-                  Thousands(double(requests - error_count)).c_str(), Thousands(rps).c_str());
+    std::snprintf(buf, sizeof buf, "requests   %s (%s ok)   %s req/s, %s ok req/s\n",
+                  Thousands(double(requests)).c_str(), Thousands(double(requests - error_count)).c_str(),
+                  Thousands(all_rps).c_str(), Thousands(rps).c_str());
     out += buf;
     std::snprintf(buf, sizeof buf, "points     %s   %s points/s\n", Thousands(double(points)).c_str(),
                   Thousands(pps).c_str());

@@ -2,6 +2,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -74,6 +75,7 @@ int RunHeight(const Options& o) {
 
 std::vector<double> QueryHeights(Http& http, const std::string& terrain, const Points& pts, size_t chunk,
                                  bool verbose) {
+  static_assert(std::endian::native == std::endian::little, "the binary protocol is little-endian");
   const size_t n = pts.size();
   const bool binary = !pts.geo && n > kJsonMaxPoints;
   const std::string path = TerrainPath(terrain) + "/heights";
@@ -88,7 +90,7 @@ std::vector<double> QueryHeights(Http& http, const std::string& terrain, const P
     const double* p = pts.pairs.data() + 2 * pos;
     if (binary) {
       body.resize(m * 16);
-      std::memcpy(body.data(), p, m * 16);  // x86-64 / aarch64 Linux: already little-endian
+      std::memcpy(body.data(), p, m * 16);  // little-endian host (static_assert above): as is
     } else {
       body.reserve(m * (pts.geo ? 48 : 32) + 16);
       body += "{\"points\":[";

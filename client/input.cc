@@ -84,6 +84,7 @@ Points ParseCsv(const std::string& text, const std::string& source, bool lat_lon
   bool have_header = false, first = true;
   size_t line_no = 0, pos = 0;
   const std::string_view all(text);
+  if (all.substr(0, 3) == "\xEF\xBB\xBF") pos = 3;  // a UTF-8 byte order mark (spreadsheet exports)
   pts.pairs.reserve(text.size() / 8);
   while (pos < all.size()) {
     size_t nl = all.find('\n', pos);
@@ -195,7 +196,7 @@ Points ParseJson(const std::string& text, const std::string& source, bool lat_lo
 }  // namespace
 
 Points ParsePoints(const std::string& text, const std::string& source, bool lat_lon) {
-  size_t i = 0;
+  size_t i = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;  // skip a UTF-8 byte order mark
   while (i < text.size() && std::isspace((unsigned char)text[i])) ++i;
   if (i < text.size() && (text[i] == '{' || text[i] == '[')) return ParseJson(text, source, lat_lon);
   return ParseCsv(text, source, lat_lon);

@@ -96,12 +96,15 @@ Prints the names of the server's terrains, one a line (--format json: GET /v1/te
 
 A closed-loop load generator: N keep-alive connections, each with one request in flight, send
 single-point GETs (/height?x=..&z=..) and, a fraction R of the time, batch POSTs of K points
-(/heights), with random points inside the terrain's bounds (from its metadata). Every request
-is made before the clock starts. A progress line goes to stderr once a second.
+(/heights), with random points inside the terrain's bounds (from its metadata). With neither
+--points nor --batch-ratio every request is a single point; --points K alone makes every
+request a batch of K. Every request is made before the clock starts. A progress line goes to
+stderr once a second.
   --duration SECONDS   how long (default 10, unless --requests is given)
   --requests N         stop after N requests instead
   --connections N      concurrent connections (default 16)
-  --batch-ratio R      fraction of batch requests, 0 to 1 (default 0: single points only)
+  --batch-ratio R      fraction of batch requests, 0 to 1 (default 1 with --points, else 0:
+                       single points only)
   --points K           points per batch (default 100)
   --batch-format F     binary (default) or json batches (lat/lon batches are always JSON)
   --lat-lon            GET ?lat=&lon= and lat/lon batches (geo-referenced terrains)
@@ -114,9 +117,9 @@ is made before the clock starts. A progress line goes to stderr once a second.
   --threads T          epoll engine threads (default: the number of cores, at most N)
 Latency is from the first byte sent to the last byte received (connecting included when a
 connection is opened or reopened for the request).
-Prints requests/s, points/s, latency p50/p90/p99/p99.9/max/mean in ms (all requests, and single
-and batch apart when mixed) and errors by status (or transport error). Exit status 1 if any
-request failed.
+Prints requests/s (all, and ok only), points/s, latency p50/p90/p99/p99.9/max/mean in ms (all
+requests, and single and batch apart when mixed) and errors by status (or transport error).
+Exit status 1 if any request failed.
 )"},
 };
 
@@ -150,6 +153,7 @@ double ParseDouble(const std::string& opt, const std::string& v, const std::stri
 int main(int argc, char** argv) {
   tc::Options o;
   bool help = false, positional_only = false;
+  bool points_given = false, batch_ratio_given = false;  // bench: --points K alone means batches of K
   std::vector<std::string> pos;
   for (int i = 1; i < argc; ++i) {
     std::string arg = argv[i];
@@ -190,8 +194,8 @@ int main(int argc, char** argv) {
     else if (arg == "--duration") o.duration_s = ParseDouble(arg, take(), command);
     else if (arg == "--requests") o.requests = ParseInt<uint64_t>(arg, take(), command);
     else if (arg == "--connections" || arg == "-c") o.connections = ParseInt<int>(arg, take(), command);
-    else if (arg == "--points") o.points = ParseInt<size_t>(arg, take(), command);
-    else if (arg == "--batch-ratio") o.batch_ratio = ParseDouble(arg, take(), command);
+    else if (arg == "--points") o.points = ParseInt<size_t>(arg, take(), command), points_given = true;
+    else if (arg == "--batch-ratio") o.batch_ratio = ParseDouble(arg, take(), command), batch_ratio_given = true;
     else if (arg == "--batch-format") o.batch_format = take();
     else if (arg == "--engine") o.engine = take();
     else if (arg == "--threads") o.threads = ParseInt<int>(arg, take(), command);
@@ -206,6 +210,7 @@ int main(int argc, char** argv) {
     std::fputs(kMainHelp, stderr);
     return 2;
   }
+  if (points_given && !batch_ratio_given) o.batch_ratio = 1;
   o.command = pos[0];
   o.args.assign(pos.begin() + 1, pos.end());
   if (o.command == "help") {
@@ -227,7 +232,7 @@ int main(int argc, char** argv) {
   if (o.timeout_s <= 0) Usage("--timeout must be > 0", o.command);
   if (o.chunk == 0) Usage("--chunk must be > 0", o.command);
   if (!o.format.empty() && o.format != "csv" && o.format != "json" && o.format != "text") {
-    Usage("--format is csv or json, got \"" + o.format + "\"", o.command);
+    Usage("--format is text, csv or json, got \"" + o.format + "\"", o.command);
   }
   try {
     if (o.command == "height") return tc::RunHeight(o);

@@ -1,6 +1,7 @@
 -- Shared by the load-test scripts: the terrain, its bounds and random points.
--- Environment: TERRAIN (default demo), BOUNDS="MIN_X,MAX_X,MIN_Z,MAX_Z" (default: demo's),
--- SEED (default 1). Read the bounds of your terrain from GET /v1/terrains/NAME.
+-- Environment: TERRAIN (default demo), BOUNDS="MIN_X,MAX_X,MIN_Z,MAX_Z" (default: demo's; needed
+-- for any other terrain), SEED (default 1). Read the bounds of your terrain from
+-- GET /v1/terrains/NAME.
 -- bench/http/common.lua builds on this file with its own variable names.
 local M = {}
 
@@ -27,7 +28,14 @@ function M.random_points(n, bounds, seed)
 end
 
 function M.points(n)
-  return M.random_points(n, os.getenv("BOUNDS") or M.demo_bounds, tonumber(os.getenv("SEED") or "1"))
+  local bounds = os.getenv("BOUNDS")
+  if not bounds and M.terrain ~= "demo" then
+    -- demo's bounds on another terrain would make every request a 404: stop wrk instead.
+    io.stderr:write(string.format("client/loadtest: TERRAIN=%s needs BOUNDS=MIN_X,MAX_X,MIN_Z,MAX_Z " ..
+      "(the default bounds are demo's); read them from GET /v1/terrains/%s\n", M.terrain, M.terrain))
+    os.exit(1)
+  end
+  return M.random_points(n, bounds or M.demo_bounds, tonumber(os.getenv("SEED") or "1"))
 end
 
 -- wrk's init() and request() for requests made once per point of points(4096)
@@ -44,8 +52,9 @@ function M.cycling(points, make)
   return init, request
 end
 
+-- summary.errors.status is wrk's count of answers with a status > 399 (4xx and 5xx).
 function M.done(summary, latency, requests)
-  io.write(string.format("requests/s %.0f, p50 %.3f ms, p99 %.3f ms, max %.3f ms, non-2xx %d\n",
+  io.write(string.format("requests/s %.0f, p50 %.3f ms, p99 %.3f ms, max %.3f ms, status>399 %d\n",
     summary.requests / (summary.duration / 1e6), latency:percentile(50) / 1000,
     latency:percentile(99) / 1000, latency.max / 1000, summary.errors.status))
 end

@@ -1,4 +1,4 @@
--- POINTS=100000 wrk -t2 -c4 -d10s -s heights_binary.lua http://127.0.0.1:8080
+-- POINTS=100000 wrk -t2 -c4 -d10s -s client/loadtest/heights_binary.lua http://127.0.0.1:8080
 -- Batch POST /v1/terrains/$TERRAIN/heights, binary: $POINTS little-endian float64 (x, z) pairs.
 package.path = (debug.getinfo(1, "S").source:match("@?(.*/)") or "./") .. "?.lua;" .. package.path
 local common = require("common")

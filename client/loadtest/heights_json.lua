@@ -1,4 +1,4 @@
--- POINTS=1000 wrk -t2 -c8 -d10s -s heights_json.lua http://127.0.0.1:8080
+-- POINTS=1000 wrk -t2 -c8 -d10s -s client/loadtest/heights_json.lua http://127.0.0.1:8080
 -- Batch POST /v1/terrains/$TERRAIN/heights, JSON {"points": [[x, z], ...]} of $POINTS points.
 package.path = (debug.getinfo(1, "S").source:match("@?(.*/)") or "./") .. "?.lua;" .. package.path
 local common = require("common")

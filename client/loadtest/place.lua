@@ -1,4 +1,4 @@
--- OBJECTS=100 RADIUS=0 wrk -t2 -c8 -d10s -s place.lua http://127.0.0.1:8080
+-- OBJECTS=100 RADIUS=0 wrk -t2 -c8 -d10s -s client/loadtest/place.lua http://127.0.0.1:8080
 -- POST /v1/terrains/$TERRAIN/place with $OBJECTS objects (radius $RADIUS, aligned to the normal).
 package.path = (debug.getinfo(1, "S").source:match("@?(.*/)") or "./") .. "?.lua;" .. package.path
 local common = require("common")
