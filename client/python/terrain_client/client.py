@@ -15,6 +15,7 @@ import socket
 import threading
 import time
 import urllib.parse
+import weakref
 from typing import Any, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
@@ -56,7 +57,7 @@ class _ConnectError(Exception):
 class _Conn:
     """One thread's keep-alive connection."""
 
-    __slots__ = ("http", "pid", "used")
+    __slots__ = ("http", "pid", "used", "__weakref__")
 
     def __init__(self, conn: http.client.HTTPConnection) -> None:
         self.http = conn
@@ -105,7 +106,7 @@ class TerrainClient:
         self._chunk: int = int(max_points) if max_points is not None else DEFAULT_CHUNK
         self._local = threading.local()
         self._lock = threading.Lock()
-        self._all: List[_Conn] = []
+        self._all: "weakref.WeakSet[_Conn]" = weakref.WeakSet()  # every thread's, while it lives
 
     # ------------------------------------------------------------------ public API
 
@@ -116,11 +117,11 @@ class TerrainClient:
 
     def terrains(self) -> List[Dict[str, Json]]:
         """Metadata of every terrain the server has (``GET /v1/terrains``)."""
-        return list(self._get_json("/v1/terrains")["terrains"])
+        return list(_field(self._get_json("/v1/terrains"), "terrains", list))
 
     def terrain(self, terrain: str) -> Dict[str, Json]:
         """One terrain's metadata: size, bounds, height range, tiles, geo."""
-        return dict(self._get_json(self._terrain_path(terrain)))
+        return dict(_object(self._get_json(self._terrain_path(terrain))))
 
     def height(self, terrain: str, x: float, z: float) -> float:
         """The height at local (x, z).
@@ -129,12 +130,12 @@ class TerrainClient:
         :class:`~terrain_client.NoHeight`) where there is none.
         """
         query = urllib.parse.urlencode({"x": _num(x), "z": _num(z)})
-        return float(self._get_json(f"{self._terrain_path(terrain)}/height?{query}")["height"])
+        return float(_field(self._get_json(f"{self._terrain_path(terrain)}/height?{query}"), "height", float))
 
     def height_at(self, terrain: str, *, lat: float, lon: float) -> float:
         """The height at a WGS84 lat/lon (geo-referenced terrains only)."""
         query = urllib.parse.urlencode({"lat": _num(lat), "lon": _num(lon)})
-        return float(self._get_json(f"{self._terrain_path(terrain)}/height?{query}")["height"])
+        return float(_field(self._get_json(f"{self._terrain_path(terrain)}/height?{query}"), "height", float))
 
     def heights(self, terrain: str, points: PointsLike, *, lat_lon: bool = False) -> np.ndarray:
         """Heights of many points, in order, as a float64 array with NaN where there is none.
@@ -156,7 +157,7 @@ class TerrainClient:
             try:
                 out[i:j] = send(path, pts[i:j])
             except (TooManyPoints, BodyTooLarge) as e:
-                self._shrink(chunk, e)
+                self._shrink(j - i, e)
                 continue
             i = j
         return out
@@ -211,17 +212,17 @@ class TerrainClient:
             body["samples"] = samples
         if exact is not None:
             body["exact"] = exact
-        return list(self._post_json(f"{self._terrain_path(terrain)}/profile", body)["samples"])
+        return list(_field(self._post_json(f"{self._terrain_path(terrain)}/profile", body), "samples", list))
 
     def ready(self) -> bool:
         """Whether the server answers ``/readyz`` with 200 (terrains loaded)."""
-        status, _, _ = self._request("GET", "/readyz")
+        status, _, _, _ = self._request("GET", "/readyz")
         return status == 200
 
     def close(self) -> None:
         """Close every connection this client opened (call it when no thread uses it any more)."""
         with self._lock:
-            conns, self._all = self._all, []
+            conns, self._all = list(self._all), weakref.WeakSet()
         for c in conns:
             c.http.close()
         self._local = threading.local()
@@ -239,7 +240,7 @@ class TerrainClient:
 
     def _heights_binary(self, path: str, pts: np.ndarray) -> np.ndarray:
         body = np.ascontiguousarray(pts, dtype="<f8").tobytes()
-        data = self._call("POST", path, body, "application/octet-stream")
+        data = self._call("POST", path, body, "application/octet-stream", expect="application/octet-stream")
         if len(data) != 8 * pts.shape[0]:
             raise ProtocolError(f"expected {pts.shape[0]} float64 heights ({8 * pts.shape[0]} bytes), got {len(data)} bytes")
         return np.frombuffer(data, dtype="<f8")
@@ -251,9 +252,11 @@ class TerrainClient:
         if sent.shape[0] == 0:
             return res
         body = {"points": [{"lat": a, "lon": b} for a, b in sent.tolist()]}
-        got = self._post_json(path, body)["heights"]
+        got = _field(self._post_json(path, body), "heights", list)
         if len(got) != sent.shape[0]:
             raise ProtocolError(f"expected {sent.shape[0]} heights, got {len(got)}")
+        if not all(h is None or isinstance(h, (int, float)) and not isinstance(h, bool) for h in got):
+            raise ProtocolError('"heights" in the server\'s answer holds something other than numbers and nulls')
         res[ok] = np.array([np.nan if h is None else h for h in got], dtype=np.float64)
         return res
 
@@ -265,9 +268,9 @@ class TerrainClient:
             chunk = self._chunk
             part = items[i:i + chunk]
             try:
-                got = self._post_json(path, {key: part})[answer]
+                got = _field(self._post_json(path, {key: part}), answer, list)
             except (TooManyPoints, BodyTooLarge) as e:
-                self._shrink(chunk, e)
+                self._shrink(len(part), e)
                 continue
             if len(got) != len(part):
                 raise ProtocolError(f"expected {len(part)} {answer}, got {len(got)}")
@@ -303,10 +306,14 @@ class TerrainClient:
             raise ValueError(f"cannot send this request as JSON (NaN or infinity in it?): {e}") from None
         return _parse_json(self._call("POST", path, body, "application/json"))
 
-    def _call(self, method: str, path: str, body: Optional[bytes] = None, content_type: Optional[str] = None) -> bytes:
-        status, reason, data = self._request(method, path, body, content_type)
+    def _call(self, method: str, path: str, body: Optional[bytes] = None, content_type: Optional[str] = None,
+              expect: Optional[str] = None) -> bytes:
+        """The body of a successful answer (of media type ``expect`` when given), else raises."""
+        status, reason, data, answer_type = self._request(method, path, body, content_type)
         if status >= 400:
             raise error_from_response(status, data, reason)
+        if expect is not None and answer_type.split(";", 1)[0].strip().lower() != expect:
+            raise ProtocolError(f"expected a {expect} answer, got Content-Type {answer_type or 'none'!r}")
         return data
 
     def _conn(self) -> _Conn:
@@ -316,9 +323,12 @@ class TerrainClient:
         if c is None:
             cls = http.client.HTTPSConnection if self._https else http.client.HTTPConnection
             c = _Conn(cls(self._host, self._port, timeout=self.timeout))
+            # the thread's local storage holds the only strong reference: when the thread ends
+            # (or a forked child replaces it) the connection is freed and its socket closed
+            weakref.finalize(c, c.http.close)
             self._local.conn = c
             with self._lock:
-                self._all.append(c)
+                self._all.add(c)
         return c
 
     def _drop(self, c: _Conn) -> None:
@@ -326,8 +336,8 @@ class TerrainClient:
         c.used = 0
 
     def _request(self, method: str, path: str, body: Optional[bytes] = None,
-                 content_type: Optional[str] = None) -> Tuple[int, str, bytes]:
-        """One HTTP exchange with retries; (status, reason, body). Every route is idempotent."""
+                 content_type: Optional[str] = None) -> Tuple[int, str, bytes, str]:
+        """One HTTP exchange with retries; (status, reason, body, Content-Type). Every route is idempotent."""
         headers = {"User-Agent": _USER_AGENT, "Accept": "application/json, application/octet-stream"}
         if content_type:
             headers["Content-Type"] = content_type
@@ -349,7 +359,7 @@ class TerrainClient:
                 c.used += 1
                 if resp.will_close:
                     self._drop(c)
-                return resp.status, resp.reason, data
+                return resp.status, resp.reason, data, resp.getheader("Content-Type", "")
             except _ConnectError as e:
                 self._drop(c)
                 cause: BaseException = e.cause
@@ -401,6 +411,25 @@ def _json_default(o: object) -> Json:
     if isinstance(o, (set, frozenset)):
         return list(o)
     raise TypeError(f"{type(o).__name__} is not JSON serializable")
+
+
+def _object(answer: Json) -> Dict[str, Json]:
+    """The answer if it is a JSON object, else :class:`ProtocolError`."""
+    if not isinstance(answer, dict):
+        raise ProtocolError(f"the server's answer is not a JSON object: {json.dumps(answer)[:200]}")
+    return answer
+
+
+def _field(answer: Json, name: str, kind: type) -> Any:
+    """``answer[name]`` if it is a ``kind`` (float: any number), else :class:`ProtocolError`
+    naming the field."""
+    value = _object(answer).get(name)
+    kinds = (int, float) if kind is float else kind
+    if not isinstance(value, kinds) or isinstance(value, bool):
+        what = {float: "a number", list: "a list", dict: "an object"}.get(kind, kind.__name__)
+        got = "missing" if name not in answer else f"{json.dumps(value)[:100]}, not {what}"
+        raise ProtocolError(f'"{name}" in the server\'s answer is {got}')
+    return value
 
 
 def _parse_json(data: bytes) -> Json:

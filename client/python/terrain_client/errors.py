@@ -71,7 +71,8 @@ class TooManyPoints(TerrainError):
 
 
 class BodyTooLarge(TerrainError):
-    """413 ``body_too_large``: a body past the server's ``--max-body-mb``."""
+    """413 ``body_too_large``: a body past the server's ``--max-body-mb``; also any 413 whose body
+    is not the API's error (code ``http_413``: a proxy's own limit, e.g. nginx's HTML page)."""
 
 
 class ConnectionFailed(TerrainClientError):
@@ -86,12 +87,13 @@ class ConnectionFailed(TerrainClientError):
 class RequestTimeout(ConnectionFailed):
     """The server accepted the request but did not answer within the client's timeout.
 
-    Not retried: the timeout bounds how long a call may take.
+    Not retried. The timeout bounds each socket operation (connecting, each read or write), not
+    a whole call.
     """
 
 
 class ProtocolError(TerrainClientError):
-    """The server's answer does not follow the API (wrong length, not JSON, ...)."""
+    """The server's answer does not follow the API (wrong length or type, not JSON, a field missing...)."""
 
 
 _BY_CODE: Dict[str, Type[TerrainError]] = {
@@ -123,5 +125,7 @@ def error_from_response(status: int, body: bytes, reason: Optional[str] = None) 
         text = body.decode("utf-8", "replace").strip()
         message = (text[:500] if text else (reason or "no error message"))
         code = f"http_{status}"
+        if status == 413:  # a proxy's body limit: the client splits the batch as for the server's
+            return BodyTooLarge(code, message, status)
     cls = _BY_CODE.get(code, TerrainError)
     return cls(code, message or "", status)

@@ -147,9 +147,9 @@ class CountingClient(TerrainClient):
         self.log: List[tuple] = []
 
     def _request(self, method, path, body=None, content_type=None):  # type: ignore[override]
-        status, reason, data = super()._request(method, path, body, content_type)
+        status, reason, data, answer_type = super()._request(method, path, body, content_type)
         self.log.append((method, path, status, len(body) if body else 0))
-        return status, reason, data
+        return status, reason, data, answer_type
 
 
 @pytest.fixture
