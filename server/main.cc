@@ -222,7 +222,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "terrain-server: %s\n", error.c_str());
     return 1;
   }
-  std::printf("listening on http://%s:%d\n", options.http.host.c_str(), port);
+  // An IPv6 address goes in brackets, as in any URL.
+  const bool ipv6 = options.http.host.find(':') != std::string::npos;
+  std::printf("listening on http://%s%s%s:%d\n", ipv6 ? "[" : "", options.http.host.c_str(), ipv6 ? "]" : "", port);
   std::fflush(stdout);
 
   std::thread stopper([&] {

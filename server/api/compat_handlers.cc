@@ -253,10 +253,16 @@ ApiResponse HandleOpenElevation(const std::vector<const Terrain*>& geo_terrains,
     out += "{\"results\":[";
     for (size_t i = 0; i < points.size(); ++i) {
       const auto [lat, lon] = points[i];
+      // The first terrain that covers the point answers it (API.md 5): its
+      // height, or null in one of its holes, not a later terrain's height.
       double h = std::nan("");
       for (const Terrain* t : geo_terrains) {
-        h = HeightAt(*t, lat, lon, Interpolation::kTriangle);
-        if (std::isfinite(h)) break;
+        double x, z;
+        if (!t->frame->ToLocal(lat, lon, &x, &z)) continue;
+        const HeightQuery q = t->surface.Height(x, z);
+        if (q.status == QueryStatus::kOutOfBounds || q.status == QueryStatus::kInvalid) continue;
+        if (q.status == QueryStatus::kOk) h = q.height;
+        break;
       }
       if (i) out += ',';
       out += "{\"latitude\":";

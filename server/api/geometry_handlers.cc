@@ -108,7 +108,9 @@ std::optional<double> OptionalNumber(const json& object, const char* key, const 
 const json& Array(const json& object, const char* key, const std::string& where) {
   const auto it = object.find(key);
   if (it == object.end()) Missing(where + " needs a \"" + key + "\" array");
-  if (!it->is_array()) Invalid(where + "." + key + " must be an array, got " + std::string(it->type_name()));
+  // "objects must be ..." at the top level, "objects[3].origin must be ..." below it.
+  const std::string name = where == "the body" ? std::string(key) : where + "." + key;
+  if (!it->is_array()) Invalid(name + " must be an array, got " + std::string(it->type_name()));
   return *it;
 }
 

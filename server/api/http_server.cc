@@ -118,6 +118,13 @@ class HttpServer::Impl {
     // Runs after each answer is written (httplib's access-log hook).
     server_.set_logger([](const httplib::Request&, const httplib::Response&) { ConnectionGuard::OnResponseWritten(); });
     server_.set_tcp_nodelay(true);  // Nagle + delayed ACK costs ~40 ms a small answer
+    // httplib's default sets SO_REUSEPORT, so a second server on a port in
+    // use started and took half its connections. SO_REUSEADDR alone still
+    // lets a restart bind while the old connections are in TIME_WAIT.
+    server_.set_socket_options([](socket_t sock) {
+      const int yes = 1;
+      setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+    });
     // httplib closes a connection after this many requests (default 5): make that rare.
     server_.set_keep_alive_max_count(1000000);
     server_.set_keep_alive_timeout(config_.keep_alive_timeout_s);

@@ -67,22 +67,40 @@ std::string Metrics::Render(std::string_view extra) const {
 
   out += "# HELP terrain_http_requests_total HTTP requests answered, by route template and status.\n";
   out += "# TYPE terrain_http_requests_total counter\n";
+  // Routes that share a template (GET and POST of one path) are one series:
+  // Prometheus refuses a scrape that repeats a label set.
+  std::vector<const std::string*> names;
   std::vector<Totals> totals;
-  for (size_t r = 0; r < per_shard_; ++r) totals.push_back(Sum(r));
   for (size_t r = 0; r < per_shard_; ++r) {
+    const Totals t = Sum(r);
+    size_t i = 0;
+    while (i < names.size() && *names[i] != label(r)) ++i;
+    if (i == names.size()) {
+      names.push_back(&label(r));
+      totals.push_back(t);
+      continue;
+    }
+    Totals& into = totals[i];
+    for (size_t k = 0; k < kStatusSlots; ++k) into.by_status[k] += t.by_status[k];
+    for (size_t k = 0; k < into.latency_buckets.size(); ++k) into.latency_buckets[k] += t.latency_buckets[k];
+    into.latency_micros_sum += t.latency_micros_sum;
+    into.points += t.points;
+  }
+  auto label_of = [&](size_t r) { return names[r]->c_str(); };
+  for (size_t r = 0; r < totals.size(); ++r) {
     for (size_t s = 0; s < kStatusSlots; ++s) {
       const uint64_t n = totals[r].by_status[s];
       if (n == 0) continue;
       const std::string status = s < kStatuses.size() ? std::to_string(kStatuses[s]) : "other";
       std::snprintf(line, sizeof line, "terrain_http_requests_total{route=\"%s\",status=\"%s\"} %llu\n",
-                    label(r).c_str(), status.c_str(), static_cast<unsigned long long>(n));
+                    label_of(r), status.c_str(), static_cast<unsigned long long>(n));
       out += line;
     }
   }
 
   out += "# HELP terrain_http_request_duration_seconds Time from routing to the answer being built.\n";
   out += "# TYPE terrain_http_request_duration_seconds histogram\n";
-  for (size_t r = 0; r < per_shard_; ++r) {
+  for (size_t r = 0; r < totals.size(); ++r) {
     const Totals& c = totals[r];
     uint64_t cumulative = 0;
     for (size_t b = 0; b <= kBucketsSeconds.size(); ++b) cumulative += c.latency_buckets[b];
@@ -97,23 +115,23 @@ std::string Metrics::Render(std::string_view extra) const {
         std::snprintf(le, sizeof le, "+Inf");
       }
       std::snprintf(line, sizeof line, "terrain_http_request_duration_seconds_bucket{route=\"%s\",le=\"%s\"} %llu\n",
-                    label(r).c_str(), le, static_cast<unsigned long long>(running));
+                    label_of(r), le, static_cast<unsigned long long>(running));
       out += line;
     }
     std::snprintf(line, sizeof line,
                   "terrain_http_request_duration_seconds_sum{route=\"%s\"} %.6f\n"
                   "terrain_http_request_duration_seconds_count{route=\"%s\"} %llu\n",
-                  label(r).c_str(), double(c.latency_micros_sum) * 1e-6,
-                  label(r).c_str(), static_cast<unsigned long long>(running));
+                  label_of(r), double(c.latency_micros_sum) * 1e-6,
+                  label_of(r), static_cast<unsigned long long>(running));
     out += line;
   }
 
   out += "# HELP terrain_points_served_total Points answered (heights computed), by route.\n";
   out += "# TYPE terrain_points_served_total counter\n";
-  for (size_t r = 0; r < per_shard_; ++r) {
+  for (size_t r = 0; r < totals.size(); ++r) {
     const uint64_t n = totals[r].points;
     if (n == 0) continue;
-    std::snprintf(line, sizeof line, "terrain_points_served_total{route=\"%s\"} %llu\n", label(r).c_str(),
+    std::snprintf(line, sizeof line, "terrain_points_served_total{route=\"%s\"} %llu\n", label_of(r),
                   static_cast<unsigned long long>(n));
     out += line;
   }

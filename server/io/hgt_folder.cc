@@ -102,7 +102,8 @@ std::string TerrainNameFrom(const std::string& file_name) {
   for (unsigned char ch : file_name) {
     if ((ch & 0xC0) == 0x80) continue;  // a UTF-8 continuation byte: one character, one '-'
     const unsigned char lower = static_cast<unsigned char>(std::tolower(ch));
-    out += ((lower >= 'a' && lower <= 'z') || (lower >= '0' && lower <= '9')) && ch < 0x80 ? char(lower) : '-';
+    const bool kept = (lower >= 'a' && lower <= 'z') || (lower >= '0' && lower <= '9') || ch == '_' || ch == '-';
+    out += kept && ch < 0x80 ? char(lower) : '-';  // a name is [a-z0-9_-]: the others become '-'
     if (out.size() == 64) break;
   }
   return out;

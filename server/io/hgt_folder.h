@@ -45,7 +45,8 @@ namespace terrain {
 bool HoldsHgtFiles(const std::string& folder);
 
 // A terrain name from a file or folder name: lower-cased, every character
-// other than a-z and 0-9 as '-', at most 64 characters. Empty for an empty
+// a name cannot hold (other than a-z, 0-9, '_' and '-') as '-', at most 64
+// characters. Empty for an empty
 // input. (Shared by the .hgt folder and the GeoTIFF loaders.)
 std::string TerrainNameFrom(const std::string& file_name);
 

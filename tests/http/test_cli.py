@@ -11,6 +11,8 @@ import struct
 import threading
 import time
 
+import urllib.request
+
 import pytest
 import requests
 
@@ -212,3 +214,27 @@ def test_sigterm_idle_exits_zero_quickly(fresh_server, terrains):
     assert server.wait(timeout=10) == 0
     assert time.monotonic() - start < 6.5
     s.close()
+
+
+def test_a_port_in_use_is_refused_not_shared(terrains):
+    """A second server on a port another one listens on exits with a clear line (httplib's
+    default SO_REUSEPORT let it start and take half the first one's connections)."""
+    first = tl.Server([terrains["rand"].manifest_path])
+    try:
+        p = tl.run_cli(["--port", str(first.port), "--host", first.host, terrains["rand"].manifest_path], timeout=20)
+        assert p.returncode != 0, p
+        assert p.stdout == ""
+        assert "cannot listen" in p.stderr and str(first.port) in p.stderr, p.stderr
+    finally:
+        first.cleanup()
+
+
+def test_an_ipv6_host_is_written_in_brackets(terrains):
+    """listening on http://[::1]:PORT, a URL a client can use as it is."""
+    server = tl.Server(["--host", "::1", terrains["rand"].manifest_path])  # the last --host counts
+    try:
+        assert server.hostport.startswith("[::1]:"), server.hostport
+        with urllib.request.urlopen(f"{server.url}/healthz", timeout=10) as r:
+            assert r.status == 200
+    finally:
+        server.cleanup()

@@ -87,3 +87,36 @@ def test_open_elevation_docs_post_example(docs_server):
     r = requests.post(docs_server.url + "/api/v1/lookup", json=body, timeout=10)
     assert r.status_code == 200, r.text
     assert r.json() == OPEN_ELEVATION_EXAMPLE
+
+
+def test_open_elevation_the_first_terrain_covering_a_point_answers_it_even_in_a_hole(tmp_path):
+    """API.md 5: "answered by the first geo-referenced terrain, in command-line order, that covers
+    it": a hole in the first is null, not the height of a later terrain under it."""
+    first = tmp_path / "first"
+    first.mkdir()
+    # 3 x 3 samples of 0.01 degrees centred on (30, 30); the centre sample is no-data, so the
+    # four cells around it are holes at (30, 30).
+    (first / "h.raw").write_bytes(struct.pack("<9h", 100, 100, 100, 100, -32768, 100, 100, 100, 100))
+    (first / "terrain.json").write_text(json.dumps({
+        "name": "first", "cell_spacing": 0.01, "origin": {"x": 29.99, "z": 30.01}, "rows_run": "south",
+        "height": {"normalize": False, "nodata": -32768}, "file": "h.raw",
+        "raw": {"type": "i16le", "width": 3, "height": 3}, "geo": {"type": "geographic"}}))
+    second = tmp_path / "second"
+    second.mkdir()
+    # 5 x 5 samples of 0.01 degrees centred on (30, 30), every one 700: covers more than the first.
+    (second / "h.raw").write_bytes(struct.pack("<25h", *([700] * 25)))
+    (second / "terrain.json").write_text(json.dumps({
+        "name": "second", "cell_spacing": 0.01, "origin": {"x": 29.98, "z": 30.02}, "rows_run": "south",
+        "height": {"normalize": False}, "file": "h.raw", "raw": {"type": "i16le", "width": 5, "height": 5},
+        "geo": {"type": "geographic"}}))
+    server = tl.Server(["--no-access-log", first, second])
+    try:
+        query = "locations=30,30|30.008,29.992|30.015,30.015|30.03,30.03"
+        r = requests.get(server.url + "/api/v1/lookup?" + query, timeout=10)
+        assert r.status_code == 200, r.text
+        got = [p["elevation"] for p in r.json()["results"]]
+        # In the first's hole: null. Its data (the ABC half of its north-west cell): 100. Only the
+        # second covers (30.015, 30.015): 700. Nobody covers (30.03, 30.03): null.
+        assert got == [None, 100, 700, None], got
+    finally:
+        server.cleanup()

@@ -304,8 +304,27 @@ def read_metrics(api):
             continue
         m = METRIC_LINE.match(line)
         assert m, f"not Prometheus text: {line!r}"
-        samples[m.group(1) + (m.group(2) or "")] = float(m.group(3))
+        key = m.group(1) + (m.group(2) or "")
+        assert key not in samples, f"series repeated (a scrape fails on it): {key}"
+        samples[key] = float(m.group(3))
     return samples, types
+
+
+def test_metrics_of_get_and_post_on_one_path_are_one_series(api):
+    """GET and POST of a compatibility route share its template: one series, counting both."""
+    before, _ = read_metrics(api)
+    api.get("/api/v1/lookup", params={"locations": "36.5,-84.2"})
+    api.post("/api/v1/lookup", json={"locations": [{"latitude": 36.5, "longitude": -84.2}]})
+    api.get("/v1/rand", params={"locations": "36.5,-84.2"})
+    api.post("/v1/rand", json={"locations": "36.5,-84.2"})
+    after, _ = read_metrics(api)  # asserts every series once
+
+    def requests_of(samples, route):
+        return sum(v for k, v in samples.items()
+                   if k.startswith("terrain_http_requests_total{") and f'route="{route}"' in k)
+
+    for route in ["/api/v1/lookup", "/v1/{terrain}"]:
+        assert requests_of(after, route) - requests_of(before, route) == 2, route
 
 
 def test_metrics_counters_rise(api, terrains):

@@ -212,7 +212,8 @@ TEST(HgtFolderTest, OneArcSecondTile) {
 }
 
 TEST(HgtFolderTest, NamedAfterTheFolder) {
-  EXPECT_EQ(TerrainNameFrom("My DEM_2"), "my-dem-2");
+  EXPECT_EQ(TerrainNameFrom("My DEM_2"), "my-dem_2");  // '_' and '-' are name characters
+  EXPECT_EQ(TerrainNameFrom("a-b_c"), "a-b_c");
   EXPECT_EQ(TerrainNameFrom("SRTM3.v2"), "srtm3-v2");
   EXPECT_EQ(TerrainNameFrom("H\xC3\xB6he"), "h-he");  // one '-' per UTF-8 character
   EXPECT_EQ(TerrainNameFrom(std::string(100, 'a')).size(), 64u);
@@ -222,7 +223,7 @@ TEST(HgtFolderTest, NamedAfterTheFolder) {
   WriteHgt(In(dir, "N36W085.hgt"), 36, -85, k3);
   auto t = LoadOne(dir + "/");  // a trailing separator too
   ASSERT_TRUE(t.ok()) << t.status().message();
-  EXPECT_EQ((*t)->name, "my-dem-2");
+  EXPECT_EQ((*t)->name, "my-dem_2");
 }
 
 TEST(HgtFolderTest, AManifestInTheFolderWins) {
