@@ -1,6 +1,7 @@
 #include "api/geometry_handlers.h"
 
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <string>
 #include <vector>
@@ -410,6 +411,18 @@ ApiResponse HandleRaycast(const Terrain& terrain, const ApiRequest& request, con
     std::string out;
     out.reserve(32 + rays.size() * 140);
     out += "{\"hits\":[";
+    // One ray walks at most the grid's rows + columns; a million of them on
+    // a large terrain would hold the cores for minutes.
+    double ray_cells = 0;
+    for (const Ray& ray : rays) ray_cells += RayCells(terrain.surface, ray);
+    if (ray_cells > kMaxRequestRayCells) {
+      char walked[32];
+      std::snprintf(walked, sizeof walked, "%.0f", ray_cells);
+      throw BodyError{{ErrorCode::kTooManyPoints,
+                       std::string("the rays of this request may cross ") + walked + " cells in all, more than the " +
+                           std::to_string(int64_t(kMaxRequestRayCells)) +
+                           " one request may; send fewer rays a request, or give them a max_distance"}};
+    }
     std::vector<RayHit> hits(rays.size());
     ParallelFor(rays.size(), [&](size_t i) { hits[i] = CastRay(terrain.surface, rays[i], terrain.frame.get()); });
     for (size_t i = 0; i < rays.size(); ++i) {

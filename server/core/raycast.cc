@@ -47,52 +47,89 @@ bool AllFinite(const std::array<double, 3>& v) {
   return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
 }
 
-}  // namespace
+// A ray made ready for the cell walk: its unit direction, in cell space, and
+// the part [t0, t1] of it inside the terrain's rectangle and height range.
+struct ClippedRay {
+  Vec3 o, dir;
+  double c0, d0, dc, dd;  // cell space: c grows east, d grows south, one unit a cell
+  double t0, t1;
+};
 
-RayHit CastRay(const Surface& surface, const Ray& ray, const GeoFrame* geo) {
-  RayHit result;
-  const Vec3 o{ray.origin[0], ray.origin[1], ray.origin[2]};
+enum class Clip { kInvalid, kMiss, kWalk };
+
+Clip ClipRay(const Surface& surface, const Ray& ray, ClippedRay* r) {
+  r->o = {ray.origin[0], ray.origin[1], ray.origin[2]};
   // Work with the unit direction (scaled first, so a direction of 1e-300 or
   // 1e300 neither underflows nor overflows); t is then the distance itself.
   const Vec3 raw{ray.direction[0], ray.direction[1], ray.direction[2]};
   const double largest = std::max({std::fabs(raw.x), std::fabs(raw.y), std::fabs(raw.z)});
   if (!AllFinite(ray.origin) || !AllFinite(ray.direction) || !(largest > 0) || std::isnan(ray.max_distance) ||
       !(ray.max_distance > 0)) {
-    result.status = QueryStatus::kInvalid;
-    return result;
+    return Clip::kInvalid;
   }
   // Divided, not multiplied by 1 / largest: that overflows for a subnormal largest.
   const Vec3 scaled{raw.x / largest, raw.y / largest, raw.z / largest};
-  const Vec3 dir = (1.0 / Length(scaled)) * scaled;
-  const double len = 1.0;
-  if (std::isnan(surface.max_height())) return result;  // no data anywhere
+  r->dir = (1.0 / Length(scaled)) * scaled;
+  if (std::isnan(surface.max_height())) return Clip::kMiss;  // no data anywhere
 
   const GridFrame& f = surface.spec().frame;
-  // Cell space: c grows east, d grows south, one unit a cell.
-  const double c0 = (o.x - f.origin_x) / f.spacing_x, dc = dir.x / f.spacing_x;
-  const double d0 = (f.origin_z - o.z) / f.spacing_z, dd = -dir.z / f.spacing_z;
+  r->c0 = (r->o.x - f.origin_x) / f.spacing_x;
+  r->dc = r->dir.x / f.spacing_x;
+  r->d0 = (f.origin_z - r->o.z) / f.spacing_z;
+  r->dd = -r->dir.z / f.spacing_z;
   const double max_c = double(surface.cols() - 1), max_d = double(surface.rows() - 1);
 
-  double t0 = 0.0, t1 = ray.max_distance / len;
+  r->t0 = 0.0;
+  r->t1 = ray.max_distance;
   // Slightly widened slabs: a ray exactly along the edge stays inside.
   constexpr double kSlabSlack = 1e-9;
-  if (!ClipSlab(c0, dc, -kSlabSlack, max_c + kSlabSlack, &t0, &t1) ||
-      !ClipSlab(d0, dd, -kSlabSlack, max_d + kSlabSlack, &t0, &t1)) {
-    return result;
+  if (!ClipSlab(r->c0, r->dc, -kSlabSlack, max_c + kSlabSlack, &r->t0, &r->t1) ||
+      !ClipSlab(r->d0, r->dd, -kSlabSlack, max_d + kSlabSlack, &r->t0, &r->t1)) {
+    return Clip::kMiss;
   }
   const double h_slack = 1e-9 * std::max(1.0, std::fabs(surface.max_height()) + std::fabs(surface.min_height()));
-  if (!ClipSlab(o.y, dir.y, surface.min_height() - h_slack, surface.max_height() + h_slack, &t0, &t1)) {
-    return result;
+  if (!ClipSlab(r->o.y, r->dir.y, surface.min_height() - h_slack, surface.max_height() + h_slack, &r->t0, &r->t1)) {
+    return Clip::kMiss;
   }
-
-  // 2-D DDA from the clipped entry point. A ray whose cell coordinates do
-  // not stay finite (an origin near the largest double on a grid finer than
-  // one unit) can be walked by no cell index: it misses.
-  const double c_enter = c0 + t0 * dc, d_enter = d0 + t0 * dd;
-  if (!std::isfinite(t0) || !std::isfinite(c0) || !std::isfinite(d0) || !std::isfinite(c_enter) ||
+  // A ray whose cell coordinates do not stay finite (an origin near the
+  // largest double on a grid finer than one unit) can be walked by no cell
+  // index: it misses.
+  const double c_enter = r->c0 + r->t0 * r->dc, d_enter = r->d0 + r->t0 * r->dd;
+  if (!std::isfinite(r->t0) || !std::isfinite(r->c0) || !std::isfinite(r->d0) || !std::isfinite(c_enter) ||
       !std::isfinite(d_enter)) {
-    return result;
+    return Clip::kMiss;
   }
+  return Clip::kWalk;
+}
+
+}  // namespace
+
+double RayCells(const Surface& surface, const Ray& ray) {
+  ClippedRay r;
+  if (ClipRay(surface, ray, &r) != Clip::kWalk) return 0;
+  // The cells a ground track crosses: one more than the lines it crosses.
+  const double span = std::isfinite(r.t1) ? r.t1 - r.t0 : 0;
+  const double cells = (std::fabs(r.dc) + std::fabs(r.dd)) * span + 1;
+  const double most = double(surface.cols() + surface.rows());
+  return std::isfinite(cells) ? std::min(cells, most) : most;
+}
+
+RayHit CastRay(const Surface& surface, const Ray& ray, const GeoFrame* geo) {
+  RayHit result;
+  ClippedRay r;
+  switch (ClipRay(surface, ray, &r)) {
+    case Clip::kInvalid: result.status = QueryStatus::kInvalid; return result;
+    case Clip::kMiss: return result;
+    case Clip::kWalk: break;
+  }
+  const Vec3 o = r.o, dir = r.dir;
+  const double len = 1.0;
+  const GridFrame& f = surface.spec().frame;
+  const double c0 = r.c0, d0 = r.d0, dc = r.dc, dd = r.dd, t0 = r.t0, t1 = r.t1;
+  const double max_c = double(surface.cols() - 1), max_d = double(surface.rows() - 1);
+
+  // 2-D DDA from the clipped entry point.
+  const double c_enter = c0 + t0 * dc, d_enter = d0 + t0 * dd;
   const double c_in = std::clamp(c_enter, 0.0, max_c);
   const double d_in = std::clamp(d_enter, 0.0, max_d);
   int64_t col = std::min(int64_t(std::floor(c_in)), surface.cols() - 2);

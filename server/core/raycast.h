@@ -38,4 +38,13 @@ struct RayHit {
 // the hit (on a geographic grid, degrees are not metres), as SurfaceAt's are.
 RayHit CastRay(const Surface& surface, const Ray& ray, const GeoFrame* geo = nullptr);
 
+// At most how many cells CastRay walks for `ray` (its ground track's cells
+// within the terrain's rectangle and height range; 0 for a ray that cannot
+// hit), for callers that bound the work of many rays together.
+double RayCells(const Surface& surface, const Ray& ray);
+
+// Most cells the rays of one request may walk together (checked with
+// RayCells): some 3 s of one core.
+constexpr double kMaxRequestRayCells = 64.0 * (1 << 20);
+
 }  // namespace terrain

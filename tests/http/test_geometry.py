@@ -8,6 +8,9 @@ from __future__ import annotations
 import json
 import math
 import random
+import shutil
+import tempfile
+from pathlib import Path
 
 import pytest
 
@@ -239,6 +242,35 @@ def test_place_request_of_many_large_discs_is_413_and_fewer_are_placed(tmp_path_
         api.session.close()
     finally:
         server.cleanup()
+
+
+def test_raycast_request_that_may_walk_too_many_cells_is_413():
+    """A ray walks at most rows + cols cells; the rays of one request are bounded together."""
+    rng = random.Random(32)
+    g = tl.random_grid("rays", 1001, 1001, rng, "f32le", lo=0, hi=50, dx=1.0, dz=1.0)
+    folder = Path(tempfile.mkdtemp(prefix="rays-"))
+    try:
+        tl.write_terrain(folder, g)
+        server = tl.Server([g.manifest_path])
+        try:
+            api = Api(server)
+            across = {"origin": [-600.0, 25.0, 0.5], "direction": [1, 0, 0]}  # inside the height range: 1000 cells
+            r = api.post("/v1/terrains/rays/raycast", json={"rays": [across] * 70_000})  # 70 M cells
+            assert r.status_code == 413, r.text[:300]
+            assert r.json()["error"]["code"] == "too_many_points"
+            assert "cells in all" in r.json()["error"]["message"]
+            down = {"origin": [0.5, 100.0, 0.5], "direction": [0, -1, 0]}  # one cell each
+            r = api.post("/v1/terrains/rays/raycast", json={"rays": [down] * 70_000})
+            assert r.status_code == 200, r.text[:300]
+            assert all(h["hit"] for h in r.json()["hits"])
+            short = dict(across, max_distance=150.0)  # 50 cells of the grid each
+            r = api.post("/v1/terrains/rays/raycast", json={"rays": [short] * 70_000})
+            assert r.status_code == 200, r.text[:300]
+            api.session.close()
+        finally:
+            server.cleanup()
+    finally:
+        shutil.rmtree(folder, ignore_errors=True)
 
 
 def test_place_tiny_disc_on_the_edge_tolerance_or_a_grid_line_is_the_centre_height(api, terrains):

@@ -674,6 +674,19 @@ TEST(RaycastHand, VerticalRaysAgreeWithHeightOnHoleEdgesAndJustOutsideTheEdge) {
   }
 }
 
+// RayCells bounds the cells the walk visits: one under a vertical ray, the
+// whole row for a horizontal one inside the height range, none for a ray
+// that cannot hit; and CastRay never walks more than it says.
+TEST(RaycastCost, RayCellsBoundsTheWalk) {
+  const Surface s = HandSurface(std::vector<double>(9, 5.0));  // 3 x 3 samples, 2 x 2 cells, x in [-1, 1]
+  EXPECT_EQ(RayCells(s, Ray{{0.25, 10, 0.5}, {0, -1, 0}, kInf}), 1.0);
+  EXPECT_NEAR(RayCells(s, Ray{{-5, 5, 0.5}, {1, 0, 0}, kInf}), 2 + 1, 1e-8);    // x in [-1, 1] (slabs 1e-9 wide)
+  EXPECT_EQ(RayCells(s, Ray{{-5, 50, 0.5}, {1, 0, 0}, kInf}), 0.0);             // above every height
+  EXPECT_EQ(RayCells(s, Ray{{-5, 5, 0.5}, {-1, 0, 0}, kInf}), 0.0);             // looking away
+  EXPECT_EQ(RayCells(s, Ray{{0, 5, 0}, {0, 0, 0}, kInf}), 0.0);                 // invalid
+  EXPECT_NEAR(RayCells(s, Ray{{-5, 5, 0.5}, {1, 0, 0}, 4.5}), 0.5 + 1, 1e-8);   // max_distance ends it at x = -0.5
+}
+
 // A direction whose largest component is subnormal is still a direction:
 // the same hit as the unit one.
 TEST(RaycastInvalid, SubnormalDirectionHitsAsTheUnitOne) {
