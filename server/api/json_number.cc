@@ -206,6 +206,12 @@ void AppendJsonNumber(std::string& out, double value) {
   out.append(buf, size_t(WriteShortestDouble(buf, value) - buf));
 }
 
+std::string JsonNumberText(double value) {
+  std::string text;
+  AppendJsonNumberOrNull(text, value);
+  return text;
+}
+
 namespace {
 
 // Writes `value` or null at `out`, which has room for kShortestDoubleRoom; returns the end.

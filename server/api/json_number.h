@@ -34,6 +34,10 @@ void AppendJsonNumber(std::string& out, double value);
 // Appends `value`, or `null` when it is NaN or infinite.
 void AppendJsonNumberOrNull(std::string& out, double value);
 
+// The text AppendJsonNumberOrNull appends, for messages ("-84.41333333333333",
+// not std::to_string's "-84.413333").
+std::string JsonNumberText(double value);
+
 // Appends the values as AppendJsonNumberOrNull would, separated by commas
 // ("1.5,null,2"): the body of a JSON array. Writes straight into `out` a
 // few hundred numbers at a time, without a copy or a capacity check a number.

@@ -221,8 +221,8 @@ ApiResponse HandleMesh(const Terrain& terrain, const ApiRequest& request, const 
     const Bounds b = surface.bounds();
     return Error(ErrorCode::kInvalidParameter,
                  "bbox does not overlap terrain " + JsonQuote(terrain.name) + ", which covers x " +
-                     std::to_string(b.min_x) + " to " + std::to_string(b.max_x) + " and z " +
-                     std::to_string(b.min_z) + " to " + std::to_string(b.max_z));
+                     JsonNumberText(b.min_x) + " to " + JsonNumberText(b.max_x) + " and z " +
+                     JsonNumberText(b.min_z) + " to " + JsonNumberText(b.max_z));
   }
   const int64_t vertices = MeshVertexCount(range, step);
   // uint32 indices: never past 2^32 vertices, whatever --max-points says.

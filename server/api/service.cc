@@ -555,9 +555,9 @@ ApiResponse Service::HandleHeight(const Entry& entry, const ApiRequest& request)
           tiles.failed() ? tiles.first().message() : std::string("the tile under this point"), tiles.count()));
     case QueryStatus::kOutOfBounds: {
       const Bounds b = surface.bounds();
-      std::string m = "(" + std::to_string(*p.x) + ", " + std::to_string(*p.z) + ") is outside terrain " +
-                      JsonQuote(entry.terrain->name) + ", which covers x " + std::to_string(b.min_x) + " to " +
-                      std::to_string(b.max_x) + " and z " + std::to_string(b.min_z) + " to " + std::to_string(b.max_z);
+      std::string m = "(" + JsonNumberText(*p.x) + ", " + JsonNumberText(*p.z) + ") is outside terrain " +
+                      JsonQuote(entry.terrain->name) + ", which covers x " + JsonNumberText(b.min_x) + " to " +
+                      JsonNumberText(b.max_x) + " and z " + JsonNumberText(b.min_z) + " to " + JsonNumberText(b.max_z);
       return ErrorResponse({ErrorCode::kOutOfBounds, std::move(m)});
     }
     case QueryStatus::kNoData:

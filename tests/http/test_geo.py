@@ -234,6 +234,15 @@ def test_jacksboro_bad_or_far_lat_lon(geo, params, status, code):
     assert_error(get_height(geo["api"], "jacksboro", **params), status, code)
 
 
+def test_out_of_bounds_message_gives_the_bounds_in_full(geo):
+    """The bounds a client should have used, as numbers that read back exactly (not %f's six decimals)."""
+    r = get_height(geo["api"], "jacksboro", x="-84.5", z="36.6")
+    assert_error(r, 404, "out_of_bounds")
+    message = r.json()["error"]["message"]
+    assert "(-84.5, 36.6) is outside terrain \"jacksboro\"" in message, message
+    assert f"x {LON0!r} to " in message, message
+
+
 def test_lat_lon_on_a_terrain_without_geo_is_400(geo):
     api = geo["api"]
     assert_error(get_height(api, "demo", lat="36.6", lon="-84.2"), 400, "invalid_parameter")
