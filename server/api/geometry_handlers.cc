@@ -305,7 +305,8 @@ ApiResponse HandlePlace(const Terrain& terrain, const ApiRequest& request, const
     // would still hold the cores for minutes.
     int64_t disc_cells = 0;
     for (const PlacementRequest& r : requests) {
-      disc_cells += std::min(DiscCells(terrain.surface, r.x, r.z, r.radius, r.scale), kMaxDiscCells + 1);
+      const int64_t cells = DiscCells(terrain.surface, r.x, r.z, r.radius, r.scale);
+      disc_cells += cells > kMaxDiscCells ? 0 : cells;  // refused on its own, before any work
     }
     if (disc_cells > kMaxRequestDiscCells) {
       throw BodyError{{ErrorCode::kTooManyPoints,

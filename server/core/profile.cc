@@ -15,14 +15,15 @@ struct Sample {
 };
 
 // The part [*u_lo, *u_hi] of the segment from (c0, d0) by (dc, dd) in cell
-// space that lies on the grid, 0 <= c <= max_c and 0 <= d <= max_d (cell
-// edges exist only there). False when no part does.
+// space that lies on the grid, 0 <= c <= max_c and 0 <= d <= max_d within
+// Height's tolerance (cell edges exist only there). False when no part does.
 bool ClipToGrid(double c0, double d0, double dc, double dd, double max_c, double max_d, double* u_lo, double* u_hi) {
+  constexpr double kSlack = Surface::kBoundsEpsilonCells;
   *u_lo = 0;
   *u_hi = 1;
   auto clip = [&](double p0, double dp, double max) {
-    if (dp == 0) return p0 >= 0 && p0 <= max;
-    double enter = -p0 / dp, leave = (max - p0) / dp;
+    if (dp == 0) return p0 >= -kSlack && p0 <= max + kSlack;
+    double enter = (-kSlack - p0) / dp, leave = (max + kSlack - p0) / dp;
     if (enter > leave) std::swap(enter, leave);
     *u_lo = std::max(*u_lo, enter);
     *u_hi = std::min(*u_hi, leave);
@@ -32,17 +33,25 @@ bool ClipToGrid(double c0, double d0, double dc, double dd, double max_c, double
 }
 
 // Parameters u in (0, 1) where the segment from (c0, d0) by (dc, dd) in cell
-// space crosses an integer value of a*c + b*d, looked for on its part
-// [u_lo, u_hi] on the grid (so the values stay small enough to count in
-// doubles). False, emitting nothing, when there would be more than `limit`.
+// space crosses an integer value of a*c + b*d (a, b in {-1, 0, 1}), looked
+// for on its part [u_lo, u_hi] on the grid of max_c x max_d cells. False,
+// emitting nothing, when there would be more than `limit`.
 template <typename Emit>
-bool Crossings(double c0, double d0, double dc, double dd, double a, double b, double u_lo, double u_hi, size_t limit,
-               Emit&& emit) {
+bool Crossings(double c0, double d0, double dc, double dd, double a, double b, double u_lo, double u_hi,
+               double max_c, double max_d, size_t limit, Emit&& emit) {
   const double v0 = a * c0 + b * d0, dv = a * dc + b * dd;
   if (dv == 0) return true;
+  // The values on the clipped part, widened a little (recomputed from a far
+  // origin they carry its rounding), then held to those the grid has: so
+  // every count below is of small integers, exact in doubles.
   const double v_lo = a * (c0 + u_lo * dc) + b * (d0 + u_lo * dd), v_hi = a * (c0 + u_hi * dc) + b * (d0 + u_hi * dd);
-  const double lo = std::ceil(std::min(v_lo, v_hi)), hi = std::floor(std::max(v_lo, v_hi));
-  if (hi - lo + 1 > double(limit)) return false;
+  constexpr double kWiden = 1e-6;
+  const double grid_lo = std::min(0.0, a * max_c) + std::min(0.0, b * max_d);
+  const double grid_hi = std::max(0.0, a * max_c) + std::max(0.0, b * max_d);
+  const double lo = std::max(grid_lo, std::ceil(std::min(v_lo, v_hi) - kWiden));
+  const double hi = std::min(grid_hi, std::floor(std::max(v_lo, v_hi) + kWiden));
+  if (hi < lo) return true;  // no line on this part
+  if (!(hi - lo + 1 <= double(limit))) return false;
   // Strictly inside the segment: its endpoints are vertices.
   for (double k = lo; k <= hi; k += 1) {
     const double u = (k - v0) / dv;
@@ -128,7 +137,8 @@ Result<std::vector<ProfileSample>> Profile(const Surface& surface, const Profile
       // fails before it fills memory.
       auto crossings = [&](double a, double b) {
         const size_t left = r.max_samples > samples.size() ? r.max_samples - samples.size() : 0;
-        return Crossings(c0, d0, dc, dd, a, b, u_lo, u_hi, left, emit);
+        return Crossings(c0, d0, dc, dd, a, b, u_lo, u_hi, double(surface.cols() - 1), double(surface.rows() - 1),
+                         left, emit);
       };
       // Column lines, row lines, then the diagonals: B-C lies on
       // c + d = col + row + 1, A-D on c - d = col - row; a diagonal crossing
@@ -158,9 +168,11 @@ Result<std::vector<ProfileSample>> Profile(const Surface& surface, const Profile
   std::vector<ProfileSample> out;
   out.reserve(samples.size());
   for (const Sample& s : samples) {
-    // Coincident within rounding of distances this large (not of the whole
-    // path's length: a short first segment of a long path is not rounding).
-    if (!out.empty() && std::fabs(out.back().distance - s.distance) <= 1e-12 * std::max(1.0, s.distance)) {
+    // Coincident within rounding of distances and coordinates this large
+    // (not of the whole path's length: a short first segment of a long path
+    // is not rounding; a crossing's position carries its coordinates').
+    const double scale = std::max({1.0, s.distance, std::fabs(s.x), std::fabs(s.z)});
+    if (!out.empty() && std::fabs(out.back().distance - s.distance) <= 1e-12 * scale) {
       // Merge coincident samples; a vertex outranks the others.
       if (s.kind == ProfileSampleKind::kVertex) {
         out.back().kind = s.kind;

@@ -610,10 +610,11 @@ void Surface::HeightsKernel(std::span<const Point2> points, std::span<double> ou
     constexpr size_t kChunk = 512;
     uint32_t deferred[kChunk];
     [[maybe_unused]] uint32_t tiles_used[kLazy ? kChunk : 1];
+    [[maybe_unused]] uint32_t last_tile = LazyTiles::kNoTile;  // one hit a tile switch, across chunks
     for (size_t base = 0; base < n; base += kChunk) {
       const size_t m = std::min(kChunk, n - base);
       const size_t left = detail::HeightsVector(v, in + base, m, dst + base, deferred, kLazy ? tiles_used : nullptr);
-      if constexpr (kLazy) acc->hits += lazy_->TouchTiles(tiles_used, m);
+      if constexpr (kLazy) acc->hits += lazy_->TouchTiles(tiles_used, m, &last_tile);
       for (size_t j = 0; j < left; ++j) scalar(base + deferred[j]);
       if constexpr (kLazy) {
         // No pointer is held between chunks: tiles evicted meanwhile can go.

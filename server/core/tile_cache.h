@@ -195,16 +195,16 @@ class LazyTiles {
   // What Get's hit path does for tiles such a kernel read: refreshes the LRU
   // tick of each tile in `tiles` (kNoTile where a point read none) and
   // returns the hits to count, one a run of equal indices, as Get counts one
-  // a tile switch.
+  // a tile switch. `*previous` is the tile the run before ended on (kNoTile
+  // at first), carried from one call to the next of a batch.
   static constexpr uint32_t kNoTile = 0xFFFFFFFF;
-  uint64_t TouchTiles(const uint32_t* tiles, size_t n) {
+  uint64_t TouchTiles(const uint32_t* tiles, size_t n, uint32_t* previous) {
     const uint64_t now = cache_->clock_.load(std::memory_order_relaxed);
     uint64_t hits = 0;
-    uint32_t previous = kNoTile;
     for (size_t j = 0; j < n; ++j) {
       const uint32_t i = tiles[j];
-      if (i == kNoTile || i == previous) continue;
-      previous = i;
+      if (i == kNoTile || i == *previous) continue;
+      *previous = i;
       ++hits;
       std::atomic<uint64_t>& tick = slots_[i].tick;
       if (tick.load(std::memory_order_relaxed) != now) tick.store(now, std::memory_order_relaxed);

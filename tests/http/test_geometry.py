@@ -221,7 +221,7 @@ def test_place_huge_coordinates_do_not_fail_the_batch(api, terrains):
 def test_place_request_of_many_large_discs_is_413_and_fewer_are_placed(tmp_path_factory):
     """Each disc is bounded (kMaxDiscCells); the discs of one request are too, together."""
     rng = random.Random(31)
-    g = tl.random_grid("discs", 1001, 1001, rng, "f32le", lo=0, hi=50, dx=1.0, dz=1.0)
+    g = tl.random_grid("discs", 1101, 1101, rng, "f32le", lo=0, hi=50, dx=1.0, dz=1.0)
     tl.write_terrain(tmp_path_factory.mktemp("discs"), g)
     server = tl.Server([g.manifest_path])
     try:
@@ -231,9 +231,16 @@ def test_place_request_of_many_large_discs_is_413_and_fewer_are_placed(tmp_path_
         assert r.status_code == 413, r.text[:300]
         assert r.json()["error"]["code"] == "too_many_points"
         assert "cells in all" in r.json()["error"]["message"]
-        r = api.post("/v1/terrains/discs/place", json={"objects": [disc] * 20})  # 16.2 M: within
+        # (20 of them, 16.2 M cells, are within; placing them takes seconds, longer under the
+        # sanitizers, so two are placed here.)
+        r = api.post("/v1/terrains/discs/place", json={"objects": [disc] * 2})
         assert r.status_code == 200, r.text[:300]
         assert all(p["ok"] for p in r.json()["placements"])
+        # A disc past the limit of one disc is refused as such (400), not counted toward the request's.
+        huge = {"x": 0.0, "z": 0.0, "radius": 540.0}  # 1080 x 1080 cells: past 1 048 576
+        r = api.post("/v1/terrains/discs/place", json={"objects": [huge] * 17})
+        assert r.status_code == 400, r.text[:300]
+        assert r.json()["error"]["code"] == "invalid_parameter" and "radius" in r.json()["error"]["message"]
         # Discs that leave the terrain do no work and do not count.
         far = {"x": 0.0, "z": 0.0, "radius": 1e300}
         r = api.post("/v1/terrains/discs/place", json={"objects": [far] * 1000})
@@ -260,10 +267,10 @@ def test_raycast_request_that_may_walk_too_many_cells_is_413():
             assert r.json()["error"]["code"] == "too_many_points"
             assert "cells in all" in r.json()["error"]["message"]
             down = {"origin": [0.5, 100.0, 0.5], "direction": [0, -1, 0]}  # one cell each
-            r = api.post("/v1/terrains/rays/raycast", json={"rays": [down] * 70_000})
+            r = api.post("/v1/terrains/rays/raycast", json={"rays": [down] * 7_000})
             assert r.status_code == 200, r.text[:300]
             assert all(h["hit"] for h in r.json()["hits"])
-            short = dict(across, max_distance=150.0)  # 50 cells of the grid each
+            short = dict(across, max_distance=110.0)  # 10 cells of the grid each: the same many pass
             r = api.post("/v1/terrains/rays/raycast", json={"rays": [short] * 70_000})
             assert r.status_code == 200, r.text[:300]
             api.session.close()

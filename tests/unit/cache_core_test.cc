@@ -384,9 +384,7 @@ TEST(CacheCoreTest, TilesReadByEitherBatchKernelCountAsRecentlyUsed) {
     ask(points_in(0, 0, 8));  // loads tile 0: tile 1 is now the least recently used
     const uint64_t hits_before = w.cache->stats().hits;
     ask(points_in(0, 1, 1024));  // tile 1 again, resident: two chunks of 512
-    // One hit a tile switch (scalar), or one a run of one tile in a chunk (vector).
-    EXPECT_GE(w.cache->stats().hits - hits_before, 1u);
-    EXPECT_LE(w.cache->stats().hits - hits_before, 2u);
+    EXPECT_EQ(w.cache->stats().hits - hits_before, 1u) << "one hit a tile switch, across the chunks too";
     EXPECT_EQ(w.provider->calls.load(), 2);
     ask(points_in(1, 0, 8));  // loads tile 2: the budget evicts tile 0, not tile 1
     EXPECT_TRUE(w.lazy.lazy_tiles()->resident(1));

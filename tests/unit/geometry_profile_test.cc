@@ -355,6 +355,65 @@ TEST(ProfileExact, CrossingsAreThoseOnTheGridOnly) {
   EXPECT_EQ(away->size(), 2u);  // 1e7 long at a spacing of 1e8: the two vertices (the sample at 0 merges)
 }
 
+// A path whose origin is so far out that its cell coordinates carry more
+// than 2^53 of rounding still ends, with only the grid's lines; and paths
+// that cross the grid from outside to outside get every line of it, its
+// edges included (recomputed on the clipped part, the edge came out a hair
+// inside and was lost in 8 % of such paths).
+TEST(ProfileExact, EveryLineOfTheGridAndNoMoreFromAnyPath) {
+  const Surface s = Flat(11);  // x, z in [-5, 5]
+  ProfileRequest r;
+  r.samples = 2;
+  r.exact = true;
+  const std::vector<Point2> far = {{-2.5713530000000009e+32, 0.5}, {2e32, 0.5}};
+  r.path = far;
+  const Result<std::vector<ProfileSample>> out = Profile(s, r);
+  ASSERT_TRUE(out.ok()) << out.status().message();
+  EXPECT_LE(out->size(), 40u);
+  std::mt19937_64 rng(12);
+  // Near and far ends: from 1e7 out, recomputing the clipped part's values
+  // rounds by more than Height's 1e-9 cells.
+  std::uniform_real_distribution<double> west(-40, -5.5), east(5.5, 40), inside(-4.9, 4.9), far_out(1e7, 1e9);
+  for (int i = 0; i < 4000; ++i) {
+    const bool distant = i % 2 == 1;
+    const std::vector<Point2> path = {{distant ? -far_out(rng) : west(rng), inside(rng)},
+                                      {distant ? far_out(rng) : east(rng), inside(rng)}};
+    r.path = path;
+    const Result<std::vector<ProfileSample>> got = Profile(s, r);
+    ASSERT_TRUE(got.ok()) << got.status().message();
+    for (int col = 0; col <= 10; ++col) {
+      const double x = -5.0 + col;
+      bool found = false;
+      for (const ProfileSample& p : *got) found = found || std::fabs(p.x - x) < 1e-6;
+      ASSERT_TRUE(found) << "no sample on x = " << x << " for the path from (" << path[0].x << ", " << path[0].z
+                         << ") to (" << path[1].x << ", " << path[1].z << ")";
+    }
+  }
+}
+
+// A path along the grid's east edge, where the edge's cell coordinate is a
+// hair past the last column (rounding of origin + n * spacing): inside by
+// Height's tolerance, so it crosses every row line.
+TEST(ProfileExact, APathAlongTheEdgeCrossesEveryRowLine) {
+  SurfaceSpec spec;
+  spec.layout = Layout(1, 1, 11, 11);
+  spec.frame = {1234.5, 987.25, 0.07, 0.07};
+  spec.encoding.normalize = false;
+  std::vector<double> h(121);
+  for (size_t i = 0; i < h.size(); ++i) h[i] = double(i % 7) * 3.0;
+  const Surface s = std::move(*Surface::Create(spec, {MakeTile(SampleType::kF32, 11, 11, h, "edge")}));
+  const Bounds b = s.bounds();
+  const std::vector<Point2> path = {{b.max_x, b.max_z}, {b.max_x, b.min_z}};
+  ProfileRequest r;
+  r.path = path;
+  r.samples = 2;
+  r.exact = true;
+  const Result<std::vector<ProfileSample>> out = Profile(s, r);
+  ASSERT_TRUE(out.ok()) << out.status().message();
+  EXPECT_EQ(out->size(), 11u);  // the 2 ends and the 9 row lines between them
+  for (const ProfileSample& p : *out) EXPECT_FALSE(std::isnan(p.height)) << p.z;
+}
+
 // Samples merge when their distances agree to rounding, judged at their own
 // size: a short first segment of a very long path keeps both its vertices.
 TEST(ProfileSamples, AShortSegmentOfALongPathKeepsItsVertices) {
@@ -371,6 +430,24 @@ TEST(ProfileSamples, AShortSegmentOfALongPathKeepsItsVertices) {
   EXPECT_EQ((*out)[1].x, 10.0);
   EXPECT_EQ((*out)[1].distance, 10.0);
   EXPECT_EQ((*out)[2].x, 1e13);
+  // And judged at the coordinates' size too: a crossing on the line the path
+  // starts on, 10 000 units from the origin, is that vertex (1e-12 off it).
+  SurfaceSpec spec;
+  spec.layout = Layout(1, 1, 200001, 2);
+  spec.frame = {0.0, 0.1, 0.1, 0.1};  // x in [0, 20000], z in [0, 0.1]
+  spec.encoding.normalize = false;
+  const Surface long_grid =
+      std::move(*Surface::Create(spec, {MakeTile(SampleType::kF32, 200001, 2, std::vector<double>(400002, 1.0), "long")}));
+  const std::vector<Point2> from_a_line = {{10000.3, 0.05}, {10000.65, 0.05}, {19000, 0.05}};
+  ProfileRequest e;
+  e.path = from_a_line;
+  e.spacing = 1000;
+  e.exact = true;
+  const Result<std::vector<ProfileSample>> exact = Profile(long_grid, e);
+  ASSERT_TRUE(exact.ok()) << exact.status().message();
+  for (size_t i = 1; i < exact->size(); ++i) {
+    ASSERT_GT((*exact)[i].distance - (*exact)[i - 1].distance, 1e-9) << "samples " << i - 1 << " and " << i;
+  }
 }
 
 // ---------------------------------------------------------------------------
