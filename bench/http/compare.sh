@@ -10,7 +10,8 @@
 #
 # Environment (defaults): ROUNDS=4 DURATION=4 (s a run) SIZES="1000 100000 1000000"
 # FORMATS="json binary" CONNECTIONS (default 4 up to 1000 points, else 2; 1 for one
-# client's latency) BATCH_LOAD=build/bin/batch-load. Both servers serve data/
+# client's latency) BATCH_LOAD=build/bin/batch-load SERVER_ARGS (more flags for both
+# servers, e.g. "--cache-mb 64" for lazy terrains). Both servers serve data/
 # (terrain "demo") on 127.0.0.1, free ports, no access log.
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
@@ -27,7 +28,8 @@ PIDS=()
 trap 'for p in "${PIDS[@]}"; do kill -TERM "$p" 2>/dev/null || true; done' EXIT
 
 start() {  # start NAME BINARY: sets PORT
-  "$2" --port 0 --no-access-log "$ROOT/data" > "$OUT/$1.stdout" 2> "$OUT/$1.stderr" &
+  # shellcheck disable=SC2086 # SERVER_ARGS is a list of flags
+  "$2" --port 0 --no-access-log ${SERVER_ARGS:-} "$ROOT/data" > "$OUT/$1.stdout" 2> "$OUT/$1.stderr" &
   PIDS+=($!)
   for _ in $(seq 100); do
     PORT=$(sed -n '1s#^listening on http://[^:]*:\([0-9]*\)$#\1#p' "$OUT/$1.stdout")
