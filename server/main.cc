@@ -8,6 +8,7 @@
 #include <sys/resource.h>
 
 #include <atomic>
+#include <chrono>
 #include <charconv>
 #include <cstdio>
 #include <cstdlib>
@@ -173,6 +174,19 @@ int main(int argc, char** argv) {
   Options options = ParseOptions(argc, argv);
   if (options.terrains.empty()) options.terrains.push_back(DefaultDataDir());
 
+  // Block the stop signals before anything starts a thread: threads inherit
+  // the mask, and OpenImageIO's decoding pool (TIFF, EXR, colour PNG tiles)
+  // starts during the load; a signal delivered to one of its threads would
+  // kill the process instead of stopping or reloading it. One thread below
+  // waits for them (a signal sent during the load waits for it).
+  sigset_t stop_signals;
+  sigemptyset(&stop_signals);
+  sigaddset(&stop_signals, SIGTERM);
+  sigaddset(&stop_signals, SIGINT);
+  sigaddset(&stop_signals, SIGHUP);
+  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+  signal(SIGPIPE, SIG_IGN);
+
   // --cache-mb > 0: one cache (one budget) for every terrain of the process,
   // kept across reloads. Tile load failures are logged here and counted by
   // the cache (/metrics); the request that hit one answers 503.
@@ -205,15 +219,6 @@ int main(int argc, char** argv) {
   service.SetLoader([paths = options.terrains, load] { return LoadAll(paths, load); });
   terrain::api::HttpServer server(service, options.http);
 
-  // Block the stop signals in every thread; one thread waits for them and
-  // stops the server, which lets requests in flight finish.
-  sigset_t stop_signals;
-  sigemptyset(&stop_signals);
-  sigaddset(&stop_signals, SIGTERM);
-  sigaddset(&stop_signals, SIGINT);
-  sigaddset(&stop_signals, SIGHUP);
-  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
-  signal(SIGPIPE, SIG_IGN);
   RaiseOpenFileLimit();
 
   std::string error;
@@ -227,6 +232,7 @@ int main(int argc, char** argv) {
   std::printf("listening on http://%s%s%s:%d\n", ipv6 ? "[" : "", options.http.host.c_str(), ipv6 ? "]" : "", port);
   std::fflush(stdout);
 
+  std::atomic<bool> serve_returned{false};
   std::thread stopper([&] {
     while (true) {
       int sig = 0;
@@ -242,11 +248,15 @@ int main(int argc, char** argv) {
         continue;
       }
       std::fprintf(stderr, "terrain-server: %s received, finishing requests in flight\n", strsignal(sig));
+      // httplib's stop() does nothing before its accept loop runs, so a
+      // signal that came during the load would be lost: wait for the loop.
+      while (!server.IsRunning() && !serve_returned.load()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
       server.Stop();
       return;
     }
   });
   server.Serve();
+  serve_returned.store(true);
   // Serve() also returns if the listening socket fails; wake the stopper then.
   pthread_kill(stopper.native_handle(), SIGTERM);
   stopper.join();

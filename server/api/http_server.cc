@@ -303,5 +303,6 @@ int HttpServer::Bind(std::string* error) {
 bool HttpServer::Serve() { return impl_->server_.listen_after_bind(); }
 
 void HttpServer::Stop() { impl_->server_.stop(); }
+bool HttpServer::IsRunning() const { return impl_->server_.is_running(); }
 
 }  // namespace terrain::api

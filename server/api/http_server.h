@@ -41,6 +41,8 @@ class HttpServer {
 
   // Safe from any thread (not from a signal handler).
   void Stop();
+  // True once Serve's accept loop runs (Stop before that does nothing).
+  bool IsRunning() const;
 
  private:
   class Impl;

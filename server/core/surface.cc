@@ -459,6 +459,7 @@ Result<Surface> Surface::Create(const SurfaceSpec& spec, std::vector<std::option
   s.tile_data_.reserve(s.tiles_.size());
   for (const auto& t : s.tiles_) s.tile_data_.push_back(t ? t->data() : nullptr);
   s.ComputeHeightRange();
+  TERRAIN_RETURN_IF_ERROR(s.CheckHeightRange());
   return s;
 }
 
@@ -478,6 +479,7 @@ Result<Surface> Surface::CreateLazy(const SurfaceSpec& spec, SampleType sample_t
   s.lazy_ = std::make_shared<LazyTiles>(std::move(cache), std::move(provider), std::move(present), sample_type,
                                         L.tile_rows, L.tile_cols, L.tile_width, L.tile_height);
   s.ComputeLazyHeightRange();
+  TERRAIN_RETURN_IF_ERROR(s.CheckHeightRange());
   return s;
 }
 
@@ -709,6 +711,14 @@ void Surface::ComputeHeightRange() {
   }
   min_height_ = lo <= hi ? lo : kNaN;
   max_height_ = lo <= hi ? hi : kNaN;
+}
+
+Status Surface::CheckHeightRange() const {
+  // Interpolation subtracts corner heights: their spread must be a finite
+  // double too, or heights come out inf or NaN (a scale of 1e308).
+  if (std::isnan(min_height_) || std::isfinite(max_height_ - min_height_)) return Status::Ok();
+  return InvalidArgument("height.scale and height.offset take the samples to " + FormatRaw(min_height_) + " .. " +
+                         FormatRaw(max_height_) + ", past what doubles can interpolate; use a smaller height.scale");
 }
 
 void Surface::ComputeLazyHeightRange() {

@@ -227,6 +227,7 @@ class Surface {
   void HeightsKernel(std::span<const Point2> points, std::span<double> out) const;
   void ComputeHeightRange();
   void ComputeLazyHeightRange();
+  Status CheckHeightRange() const;
 
   SurfaceSpec spec_;
   SampleType sample_type_ = SampleType::kU8;

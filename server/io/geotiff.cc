@@ -17,6 +17,7 @@
 #include <geotiff/xtiffio.h>
 #include <tiffio.h>
 
+#include "io/file_check.h"
 #include "io/hgt_folder.h"
 #include "io/terrain_loader.h"
 
@@ -91,8 +92,15 @@ class GeoTiffFile {
   GTIF* gtif() const { return gtif_; }
   std::string error() const { return messages_.first_error.empty() ? "not a TIFF file" : messages_.first_error; }
 
-  // A SHORT geokey, or nullopt when absent.
+  // A SHORT geokey, or nullopt when absent or not one SHORT. (GTIFKeyGet
+  // copies the key's own type: a key stored as a DOUBLE would write 8 bytes
+  // into the short.)
   std::optional<int> ShortKey(geokey_t key) const {
+    int size = 0;
+    tagtype_t type = TYPE_UNKNOWN;
+    if (GTIFKeyInfo(gtif_, key, &size, &type) != 1 || type != TYPE_SHORT || size != int(sizeof(unsigned short))) {
+      return std::nullopt;
+    }
     unsigned short v = 0;
     if (GTIFKeyGet(gtif_, key, &v, 0, 1) != 1) return std::nullopt;
     return int(v);
@@ -279,10 +287,7 @@ bool IsGeoTiffPath(const std::string& path) {
 }
 
 Result<GeoTiffInfo> ReadGeoTiffInfo(const std::string& path) {
-  std::error_code ec;
-  const fs::file_status st = fs::status(path, ec);
-  if (!fs::exists(st)) return NotFound(path + ": no such file");
-  if (fs::is_directory(st)) return InvalidArgument(path + ": is a folder, not a GeoTIFF");
+  TERRAIN_RETURN_IF_ERROR(CheckRegularFile(path, "GeoTIFF"));
   GeoTiffFile f(path);
   if (!f.tif()) return DataLoss(path + ": cannot read TIFF: " + f.error());
   if (!f.gtif()) return DataLoss(path + ": cannot read GeoTIFF keys");

@@ -14,6 +14,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/file_check.h"
+
 namespace terrain {
 namespace {
 
@@ -435,10 +437,8 @@ Result<Manifest> ParseManifest(const std::string& json_text, const std::string& 
 }
 
 Result<Manifest> ReadManifest(const std::string& path) {
+  TERRAIN_RETURN_IF_ERROR(CheckRegularFile(path, "manifest file"));
   std::error_code ec;
-  const fs::file_status st = fs::status(path, ec);
-  if (!fs::exists(st)) return NotFound(path + ": no such file");
-  if (fs::is_directory(st)) return InvalidArgument(path + ": is a folder, not a manifest file");
   const std::uintmax_t size = fs::file_size(path, ec);
   if (ec) return Unavailable(path + ": cannot read: " + ec.message());
   if (size > kMaxManifestBytes) {

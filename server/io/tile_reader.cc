@@ -21,6 +21,8 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include "io/file_check.h"
+
 namespace terrain {
 namespace {
 
@@ -75,13 +77,7 @@ std::string OneLine(const std::string& s) {
   return out.empty() ? "unknown error" : out;
 }
 
-Status CheckExists(const std::string& path) {
-  std::error_code ec;
-  const fs::file_status st = fs::status(path, ec);
-  if (!fs::exists(st)) return NotFound(path + ": no such file");
-  if (fs::is_directory(st)) return InvalidArgument(path + ": is a folder, not a tile file");
-  return Status::Ok();
-}
+Status CheckExists(const std::string& path) { return CheckRegularFile(path, "tile file"); }
 
 template <typename Sample>
 Result<Tile> ReadImageAs(OIIO::ImageInput& in, const std::string& path, SampleType type, OIIO::TypeDesc as,

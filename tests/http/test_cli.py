@@ -3,6 +3,7 @@ default data/ sample, graceful stop on SIGTERM / SIGINT."""
 from __future__ import annotations
 
 import json
+import os
 import random
 import shutil
 import signal
@@ -238,3 +239,61 @@ def test_an_ipv6_host_is_written_in_brackets(terrains):
             assert r.status == 200
     finally:
         server.cleanup()
+
+
+def _tiny_geotiff(path, geo_key_as_double):
+    """A 41 x 31 16-bit GeoTIFF, one strip, geographic, written by hand; the GCS geokey as a
+    SHORT (right) or, with geo_key_as_double, pointing into GeoDoubleParams (malformed)."""
+    w, h = 41, 31
+    data = bytes(2 * w * h)
+    tags = [(256, 4, [w]), (257, 4, [h]), (258, 3, [16]), (259, 3, [1]), (262, 3, [1]), (273, 4, [8]),
+            (277, 3, [1]), (278, 4, [h]), (279, 4, [len(data)]), (339, 3, [2]),
+            (33550, 12, [0.01, 0.01, 0.0]), (33922, 12, [0, 0, 0, -85.0, 37.0, 0])]
+    if geo_key_as_double:
+        tags += [(34735, 3, [1, 1, 0, 2, 1024, 0, 1, 2, 2048, 34736, 1, 0]), (34736, 12, [4326.0])]
+    else:
+        tags += [(34735, 3, [1, 1, 0, 2, 1024, 0, 1, 2, 2048, 0, 1, 4326])]
+    fmt = {3: "H", 4: "I", 12: "d"}
+    ifd_off = 8 + len(data)
+    extra_off = ifd_off + 2 + 12 * len(tags) + 4
+    ifd, extra = struct.pack("<H", len(tags)), b""
+    for tag, typ, vals in sorted(tags):
+        packed = struct.pack("<" + fmt[typ] * len(vals), *vals)
+        if len(packed) <= 4:
+            ifd += struct.pack("<HHI", tag, typ, len(vals)) + packed.ljust(4, b"\0")
+        else:
+            ifd += struct.pack("<HHII", tag, typ, len(vals), extra_off + len(extra))
+            extra += packed
+    path.write_bytes(b"II*\0" + struct.pack("<I", ifd_off) + data + ifd + b"\0" * 4 + extra)
+
+
+def test_a_geokey_of_the_wrong_type_is_one_line_not_a_stack_overflow(tmp_path):
+    """GTIFKeyGet copies a key's own type: a GCS key stored as a double wrote 8 bytes into a short
+    (AddressSanitizer: stack-buffer-overflow). It is now read as absent."""
+    good = tmp_path / "good.tif"
+    _tiny_geotiff(good, geo_key_as_double=False)
+    server = tl.Server([good])
+    server.cleanup()
+    bad = tmp_path / "bad.tif"
+    _tiny_geotiff(bad, geo_key_as_double=True)
+    p = tl.run_cli(["--port", "0", bad])
+    assert p.returncode == 1, p
+    lines = p.stderr.strip().splitlines()
+    assert len(lines) == 1 and str(bad) in lines[0], p.stderr
+
+
+@pytest.mark.parametrize("name", ["tile.png", "tile.tif", "dem.tif"])
+def test_a_fifo_named_as_a_file_is_refused_not_waited_on(tmp_path, name):
+    """An image library opening a FIFO waits for a writer forever: the server hung at start."""
+    fifo = tmp_path / name
+    os.mkfifo(fifo)
+    if name == "dem.tif":  # a GeoTIFF named on the command line
+        args = [fifo]
+    else:
+        (tmp_path / "terrain.json").write_text(json.dumps({"name": "f", "cell_spacing": 1, "file": name}))
+        args = [tmp_path / "terrain.json"]
+    for extra in ([], ["--cache-mb", "16"]):
+        p = tl.run_cli(["--port", "0", *extra, *args], timeout=20)
+        assert p.returncode == 1, p
+        lines = p.stderr.strip().splitlines()
+        assert len(lines) == 1 and str(fifo) in lines[0] and "not a regular file" in lines[0], p.stderr

@@ -12,8 +12,10 @@ from __future__ import annotations
 import json
 import random
 import shutil
+import signal
 import struct
 import subprocess
+import time
 
 import pytest
 import requests
@@ -162,3 +164,23 @@ def test_between_samples_the_answer_is_the_triangle_not_gdals_pixel(gdal_terrain
     got = server_height(server, "gdal-utm", x=x, z=z)
     assert got == pytest.approx(A + s * (B - A) + t * (C - A), rel=1e-12)
     assert gdal_values(tif, [(x, z)], "-geoloc")[0] in (A, B, C)
+
+
+def test_a_geotiff_server_reloads_on_sighup_and_stops_cleanly_on_sigterm(gdal_terrains):
+    """OpenImageIO's TIFF decoding starts threads during the load; they must not take the stop
+    signals (before the mask was set first, SIGHUP killed such a server, rc 129, and SIGTERM did
+    not let requests finish, rc 143)."""
+    root, _, _ = gdal_terrains
+    server = tl.Server(["--no-access-log", root / "gdal-utm.tif"])
+    try:
+        server.send_signal(signal.SIGHUP)
+        deadline = time.monotonic() + 10
+        while "terrains reloaded" not in server.stderr() and time.monotonic() < deadline:
+            assert server.proc.poll() is None, f"SIGHUP ended the server ({server.proc.returncode}): {server.stderr()}"
+            time.sleep(0.05)
+        assert "terrains reloaded" in server.stderr(), server.stderr()
+        assert requests.get(server.url + "/healthz", timeout=10).status_code == 200
+        assert server.stop(signal.SIGTERM) == 0, server.stderr()
+        assert "finishing requests in flight" in server.stderr()
+    finally:
+        server.cleanup()

@@ -53,6 +53,13 @@ const CreateCase kBad[] = {
     {"origin inf", [](Input& in) { in.spec.frame.origin_z = -kInf; }, "origin"},
     {"scale NaN", [](Input& in) { in.spec.encoding.scale = std::nan(""); }, "scale"},
     {"offset inf", [](Input& in) { in.spec.encoding.offset = kInf; }, "offset"},
+    // Finite scale, heights past doubles: 100 * 1e308 (a manifest's height.scale).
+    {"scale past doubles",
+     [](Input& in) {
+       in.spec.encoding.scale = 1e308;
+       in.spec.encoding.normalize = false;
+     },
+     "height.scale"},
     {"zero tile rows", [](Input& in) { in.spec.layout.tile_rows = 0; }, "1 x 1 tiles"},
     {"negative tile cols", [](Input& in) { in.spec.layout.tile_cols = -1; }, "1 x 1 tiles"},
     {"tile_width 1", [](Input& in) { in.spec.layout.tile_width = 1; }, "at least 2 x 2"},
