@@ -168,6 +168,23 @@ void RaiseOpenFileLimit() {
   }
 }
 
+// A message as one printable line: a file name or manifest string holding a
+// newline, a NUL or a terminal escape is shown escaped, not obeyed.
+std::string PrintableLine(const std::string& s) {
+  std::string out;
+  for (const char ch : s) {
+    const unsigned char c = static_cast<unsigned char>(ch);
+    if (c >= 0x20 && c != 0x7f) {
+      out += ch;
+    } else {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", c);
+      out += hex;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -203,7 +220,7 @@ int main(int argc, char** argv) {
 
   auto loaded = LoadAll(options.terrains, load);
   if (!loaded.ok()) {
-    std::fprintf(stderr, "terrain-server: %s\n", loaded.status().message().c_str());
+    std::fprintf(stderr, "terrain-server: %s\n", PrintableLine(loaded.status().message()).c_str());
     return 1;
   }
   std::vector<std::shared_ptr<const terrain::Terrain>> terrains = std::move(loaded).value();

@@ -20,26 +20,35 @@ namespace fs = std::filesystem;
 // Reads (or, with `probe`, checks the header of) every tile the manifest
 // names, a few at a time on worker threads (decoding PNGs is CPU-bound).
 // Results come back in the manifest's order, so the error reported is the
-// first failing tile's whatever the scheduling.
+// first failing tile's whatever the scheduling. Tiles after a failed one are
+// not read (their entries stay empty; callers stop at the first failure):
+// a 2048 x 2048 grid with its first file missing answered in 20 s, not at once.
 template <typename T, typename ReadFn>
 std::vector<std::optional<Result<T>>> ForEachTile(const Manifest& m, ReadFn read) {
   const size_t n = m.tiles.size();
   std::vector<std::optional<Result<T>>> out(n);
+  std::atomic<size_t> first_failed{n};
   auto read_one = [&](size_t i) {
     try {
       out[i].emplace(read(m.tiles[i]));
     } catch (const std::exception& e) {  // An exception must not escape a worker thread.
       out[i].emplace(Unavailable(m.tiles[i].path + ": " + e.what()));
     }
+    if (!out[i]->ok()) {
+      size_t seen = first_failed.load();
+      while (i < seen && !first_failed.compare_exchange_weak(seen, i)) {
+      }
+    }
   };
   const size_t workers = std::min<size_t>({n, std::max(1u, std::thread::hardware_concurrency()), 8});
   if (workers <= 1) {
-    for (size_t i = 0; i < n; ++i) read_one(i);
+    for (size_t i = 0; i < n && i < first_failed.load(); ++i) read_one(i);
     return out;
   }
   std::atomic<size_t> next{0};
   auto work = [&] {
-    for (size_t i; (i = next.fetch_add(1)) < n;) read_one(i);
+    // Indices are taken in order, so every tile before the first failure is read.
+    for (size_t i; (i = next.fetch_add(1)) < n && i < first_failed.load();) read_one(i);
   };
   std::vector<std::thread> threads;
   try {

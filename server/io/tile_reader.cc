@@ -66,10 +66,16 @@ class TileBuffer {
   std::shared_ptr<void> owner_;
 };
 
-// OIIO messages can span lines; ours are one line.
+// OIIO messages can span lines, and repeat one a scanline (a short TIFF
+// strip gave megabytes); ours are one line of a readable length.
 std::string OneLine(const std::string& s) {
+  constexpr size_t kMost = 400;
   std::string out;
   for (char ch : s) {
+    if (out.size() >= kMost) {
+      out += " ...";
+      break;
+    }
     if (ch != '\n') out += ch;
     else if (!out.empty() && out.back() != ' ') out += "; ";
   }

@@ -297,3 +297,16 @@ def test_a_fifo_named_as_a_file_is_refused_not_waited_on(tmp_path, name):
         assert p.returncode == 1, p
         lines = p.stderr.strip().splitlines()
         assert len(lines) == 1 and str(fifo) in lines[0] and "not a regular file" in lines[0], p.stderr
+
+
+@pytest.mark.parametrize("name,shown", [("a\nb.png", "a\\x0ab.png"), ("a\u0000b.png", "a\\x00b.png"),
+                                        ("a\u001b[31mb.png", "a\\x1b[31mb.png")])
+def test_a_load_error_naming_odd_characters_is_one_printable_line(tmp_path, name, shown):
+    """A newline, NUL or terminal escape in a manifest's strings is shown escaped: still one line,
+    naming the file (a NUL cut the line short before)."""
+    (tmp_path / "terrain.json").write_text(json.dumps({"name": "odd", "cell_spacing": 1, "file": name}))
+    p = tl.run_cli(["--port", "0", tmp_path / "terrain.json"])
+    assert p.returncode == 1, p
+    lines = p.stderr.strip().splitlines()
+    assert len(lines) == 1, p.stderr
+    assert shown in lines[0] and "\x1b" not in lines[0], lines[0]
