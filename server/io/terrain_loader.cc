@@ -61,8 +61,26 @@ std::vector<std::optional<Result<T>>> ForEachTile(const Manifest& m, ReadFn read
   return out;
 }
 
+// A tile of a tiled manifest that is not tiles.size square.
+Status TileSizeError(const Manifest& m, const std::string& path, int width, int height) {
+  return InvalidArgument(path + ": tile is " + std::to_string(width) + " x " + std::to_string(height) +
+                         " samples, expected " + std::to_string(m.tile_size) + " x " + std::to_string(m.tile_size) +
+                         " (tiles.size in " + m.manifest_path + ")");
+}
+
 std::vector<std::optional<Result<Tile>>> ReadTiles(const Manifest& m) {
-  return ForEachTile<Tile>(m, [&](const TileRef& t) { return ReadTile(t.path, m.raw, m.rows_run_north); });
+  return ForEachTile<Tile>(m, [&](const TileRef& t) -> Result<Tile> {
+    if (m.tile_size > 0) {
+      // The header first: a 1 KB PNG can claim 60 000 x 60 000 samples, and
+      // decoding it to find out would take gigabytes.
+      const Result<TileHeader> header = ProbeTile(t.path, m.raw);
+      if (!header.ok()) return header.status();
+      if (header->width != m.tile_size || header->height != m.tile_size) {
+        return TileSizeError(m, t.path, header->width, header->height);
+      }
+    }
+    return ReadTile(t.path, m.raw, m.rows_run_north);
+  });
 }
 
 // The frame, encoding and triangulation of the manifest, once the layout is known.
@@ -152,9 +170,7 @@ Result<std::shared_ptr<const Terrain>> LoadLazy(const Manifest& m, const LoadOpt
       spec.layout.tile_width = h.width;
       spec.layout.tile_height = h.height;
     } else if (h.width != m.tile_size || h.height != m.tile_size) {
-      return InvalidArgument(ref.path + ": tile is " + std::to_string(h.width) + " x " + std::to_string(h.height) +
-                             " samples, expected " + std::to_string(m.tile_size) + " x " +
-                             std::to_string(m.tile_size) + " (tiles.size in " + m.manifest_path + ")");
+      return TileSizeError(m, ref.path, h.width, h.height);
     }
     if (first == nullptr) {
       first = &h;
@@ -228,9 +244,7 @@ Result<std::shared_ptr<const Terrain>> LoadTerrain(const Manifest& m, const Load
       spec.layout.tile_width = tile.width();
       spec.layout.tile_height = tile.height();
     } else if (tile.width() != m.tile_size || tile.height() != m.tile_size) {
-      return InvalidArgument(ref.path + ": tile is " + std::to_string(tile.width()) + " x " +
-                             std::to_string(tile.height()) + " samples, expected " + std::to_string(m.tile_size) +
-                             " x " + std::to_string(m.tile_size) + " (tiles.size in " + m.manifest_path + ")");
+      return TileSizeError(m, ref.path, tile.width(), tile.height());
     }
     // With rows running north the manifest's tile row 0 is the southern-most;
     // the core counts tile rows from the north.

@@ -5,10 +5,12 @@ from __future__ import annotations
 import json
 import os
 import random
+import resource
 import shutil
 import signal
 import socket
 import struct
+import subprocess
 import threading
 import time
 
@@ -310,3 +312,32 @@ def test_a_load_error_naming_odd_characters_is_one_printable_line(tmp_path, name
     lines = p.stderr.strip().splitlines()
     assert len(lines) == 1, p.stderr
     assert shown in lines[0] and "\x1b" not in lines[0], lines[0]
+
+
+def test_a_tile_claiming_a_huge_size_is_refused_from_its_header(tmp_path):
+    """A 262-byte TIFF claiming 60 000 x 60 000 samples in a manifest of 65-sample tiles: refused
+    from its header. (Decoding it first took 7 GB and 14 s; under a 2 GB address-space limit it
+    failed as "too large to load" instead of naming the size.)"""
+    w = h = 60000
+    data = bytes(100)
+    tags = [(256, 4, [w]), (257, 4, [h]), (258, 3, [16]), (259, 3, [1]), (262, 3, [1]), (273, 4, [8]),
+            (277, 3, [1]), (278, 4, [h]), (279, 4, [len(data)]), (339, 3, [1])]
+    ifd = struct.pack("<H", len(tags))
+    for tag, typ, vals in sorted(tags):
+        packed = struct.pack("<" + {3: "H", 4: "I"}[typ] * len(vals), *vals)
+        ifd += struct.pack("<HHI", tag, typ, len(vals)) + packed.ljust(4, b"\0")
+    (tmp_path / "tiles").mkdir()
+    (tmp_path / "tiles" / "r0_c0.tif").write_bytes(b"II*\0" + struct.pack("<I", 8 + len(data)) + data + ifd + bytes(4))
+    (tmp_path / "terrain.json").write_text(json.dumps({
+        "name": "bomb", "cell_spacing": 1,
+        "tiles": {"size": 65, "rows": 1, "cols": 1, "pattern": "tiles/r{row}_c{col}.tif"}}))
+
+    def limit_memory():
+        resource.setrlimit(resource.RLIMIT_AS, (2 << 30, 2 << 30))
+
+    p = subprocess.run([tl.server_binary(), "--port", "0", str(tmp_path / "terrain.json")], capture_output=True,
+                       text=True, timeout=60, stdin=subprocess.DEVNULL,
+                       preexec_fn=None if tl.server_is_sanitized() else limit_memory)
+    assert p.returncode == 1, p
+    lines = p.stderr.strip().splitlines()
+    assert len(lines) == 1 and "tile is 60000 x 60000 samples, expected 65 x 65" in lines[0], p.stderr
