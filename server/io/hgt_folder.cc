@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "io/file_check.h"
 #include "io/terrain_loader.h"
 
 namespace terrain {
@@ -26,10 +27,9 @@ std::string Lower(std::string s) {
   return s;
 }
 
-bool IsHgtFile(const fs::directory_entry& entry) {
-  std::error_code ec;
-  return Lower(entry.path().extension().string()) == ".hgt" && entry.is_regular_file(ec);
-}
+// By name alone: an entry named like a tile that is not a readable file (a
+// dangling link, a FIFO) is then an error naming it, not a silent hole.
+bool IsHgtFile(const fs::directory_entry& entry) { return Lower(entry.path().extension().string()) == ".hgt"; }
 
 // The folder's own name, also for "data/srtm/", "." and "..".
 std::string FolderName(const std::string& folder) {
@@ -80,6 +80,7 @@ Status ParseTileName(const std::string& path, HgtFile* f) {
 }
 
 Status TileSize(const std::string& path, HgtFile* f) {
+  TERRAIN_RETURN_IF_ERROR(CheckRegularFile(path, ".hgt tile"));
   std::error_code ec;
   const std::uintmax_t bytes = fs::file_size(path, ec);
   if (ec) return Unavailable(path + ": cannot read: " + ec.message());

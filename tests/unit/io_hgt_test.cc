@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "io/hgt_folder.h"
@@ -263,6 +264,20 @@ TEST(HgtFolderTest, MixedResolutionsAreAnError) {
   WriteHgt(In(dir, "N36W085.hgt"), 36, -85, k3);
   WriteHgt(In(dir, "N36W084.hgt"), 36, -84, k1);
   ExpectOneLineError(dir, "N36W084.hgt", "1 arc-second");
+}
+
+// A tile name that is not a readable file is an error naming it, not a
+// silent hole (a dangling link, a FIFO, which would also block a read).
+TEST(HgtFolderTest, AnEntryNamedLikeATileThatIsNotAFileIsAnError) {
+  TempDir tmp;
+  const std::string dangling = tmp.Folder("dangling");
+  WriteHgt(In(dangling, "N36W085.hgt"), 36, -85, k3);
+  std::filesystem::create_symlink(In(dangling, "gone.bin"), In(dangling, "N36W084.hgt"));
+  ExpectOneLineError(dangling, "N36W084.hgt", "no such file");
+  const std::string fifo = tmp.Folder("fifo");
+  WriteHgt(In(fifo, "N36W085.hgt"), 36, -85, k3);
+  ASSERT_EQ(mkfifo(In(fifo, "N36W084.hgt").c_str(), 0600), 0);
+  ExpectOneLineError(fifo, "N36W084.hgt", "not a regular file");
 }
 
 TEST(HgtFolderTest, BadFileNameIsAnError) {
