@@ -112,6 +112,18 @@ Result<std::shared_ptr<const Terrain>> MakeTerrain(const Manifest& m, Surface su
     auto created = GeoFrame::Create(*m.geo);
     if (!created.ok()) return InvalidArgument(m.manifest_path + ": " + created.status().message());
     frame = std::move(created).value();
+    if (frame->is_geographic()) {
+      // x is longitude and z latitude: a grid past the poles (a tiepoint at
+      // latitude 1000) would give lat/lon answers that are no place.
+      const Bounds b = surface.bounds();
+      constexpr double kSlack = 1e-9;
+      if (b.min_z < -90 - kSlack || b.max_z > 90 + kSlack || b.min_x < -360 || b.max_x > 360) {
+        return InvalidArgument(m.manifest_path + ": a geographic grid must lie within latitudes -90..90 and " +
+                               "longitudes -360..360; this one covers latitudes " + std::to_string(b.min_z) +
+                               ".." + std::to_string(b.max_z) + ", longitudes " + std::to_string(b.min_x) + ".." +
+                               std::to_string(b.max_x));
+      }
+    }
   }
   return std::make_shared<const Terrain>(Terrain{m.name, m.manifest_path, std::move(surface), m.geo, std::move(frame)});
 }

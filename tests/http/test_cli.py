@@ -341,3 +341,18 @@ def test_a_tile_claiming_a_huge_size_is_refused_from_its_header(tmp_path):
     assert p.returncode == 1, p
     lines = p.stderr.strip().splitlines()
     assert len(lines) == 1 and "tile is 60000 x 60000 samples, expected 65 x 65" in lines[0], p.stderr
+
+
+def test_a_geographic_grid_past_the_poles_is_refused(tmp_path):
+    """x is longitude and z latitude: a grid whose latitudes reach 200 is no place on Earth."""
+    rng = random.Random(5)
+    g = tl.random_grid("pole", 9, 9, rng, "f32le", dx=1.0, dz=1.0)
+    tl.write_terrain(tmp_path / "pole", g, extra={"origin": {"x": 10.0, "z": 200.0}, "geo": {"type": "geographic"}})
+    p = tl.run_cli(["--port", "0", g.manifest_path])
+    assert p.returncode == 1, p
+    lines = p.stderr.strip().splitlines()
+    assert len(lines) == 1 and str(g.manifest_path) in lines[0] and "latitudes -90..90" in lines[0], p.stderr
+    # The same grid ending at the pole is fine.
+    ok = tl.random_grid("polar", 9, 9, rng, "f32le", dx=1.0, dz=1.0)
+    tl.write_terrain(tmp_path / "polar", ok, extra={"origin": {"x": 10.0, "z": 90.0}, "geo": {"type": "geographic"}})
+    tl.Server([ok.manifest_path]).cleanup()
