@@ -49,6 +49,21 @@ int OnError(TIFF*, void* user, const char* module, const char* fmt, va_list ap) 
 
 int OnWarning(TIFF*, void*, const char*, const char*, va_list) { return 1; }  // unknown tags and the like
 
+// libgeotiff's messages, kept the same way (by default it prints them on a
+// line of their own before ours).
+void OnGeoKeyMessage(GTIF* gtif, int level, const char* fmt, ...) {
+  auto* m = static_cast<Messages*>(GTIFGetUserData(gtif));
+  if (m == nullptr || level != LIBGEOTIFF_ERROR || !m->first_error.empty()) return;
+  char buf[512];
+  va_list ap;
+  va_start(ap, fmt);
+  std::vsnprintf(buf, sizeof buf, fmt, ap);
+  va_end(ap);
+  m->first_error = buf;
+  std::replace(m->first_error.begin(), m->first_error.end(), '\n', ' ');
+  while (!m->first_error.empty() && m->first_error.back() == ' ') m->first_error.pop_back();
+}
+
 // GDAL_NODATA (42113, ASCII) as a named field. libtiff 4 does not register it
 // itself (it would read it as an anonymous tag); an extender chained after
 // libgeotiff's adds it to every TIFF opened from then on. Registering a tag
@@ -79,7 +94,7 @@ class GeoTiffFile {
     TIFFOpenOptionsSetWarningHandlerExtR(opts, OnWarning, nullptr);
     tif_ = TIFFOpenExt(path.c_str(), "r", opts);
     TIFFOpenOptionsFree(opts);
-    if (tif_) gtif_ = GTIFNew(tif_);
+    if (tif_) gtif_ = GTIFNewEx(tif_, OnGeoKeyMessage, &key_messages_);
   }
   ~GeoTiffFile() {
     if (gtif_) GTIFFree(gtif_);
@@ -91,6 +106,8 @@ class GeoTiffFile {
   TIFF* tif() const { return tif_; }
   GTIF* gtif() const { return gtif_; }
   std::string error() const { return messages_.first_error.empty() ? "not a TIFF file" : messages_.first_error; }
+  // Why the geokeys could not be read, or "" when libgeotiff said nothing.
+  std::string key_error() const { return key_messages_.first_error.empty() ? "" : ": " + key_messages_.first_error; }
 
   // A SHORT geokey, or nullopt when absent or not one SHORT. (GTIFKeyGet
   // copies the key's own type: a key stored as a DOUBLE would write 8 bytes
@@ -152,6 +169,7 @@ class GeoTiffFile {
 
  private:
   Messages messages_;
+  Messages key_messages_;
   TIFF* tif_ = nullptr;
   GTIF* gtif_ = nullptr;
 };
@@ -290,7 +308,7 @@ Result<GeoTiffInfo> ReadGeoTiffInfo(const std::string& path) {
   TERRAIN_RETURN_IF_ERROR(CheckRegularFile(path, "GeoTIFF"));
   GeoTiffFile f(path);
   if (!f.tif()) return DataLoss(path + ": cannot read TIFF: " + f.error());
-  if (!f.gtif()) return DataLoss(path + ": cannot read GeoTIFF keys");
+  if (!f.gtif()) return DataLoss(path + ": cannot read GeoTIFF keys" + f.key_error());
   int versions[3] = {0, 0, 0}, keys = 0;
   GTIFDirectoryInfo(f.gtif(), versions, &keys);
   if (keys == 0 && f.Doubles(TIFFTAG_GEOTIEPOINTS).empty() && f.Doubles(TIFFTAG_GEOTRANSMATRIX).empty()) {

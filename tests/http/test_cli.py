@@ -243,9 +243,10 @@ def test_an_ipv6_host_is_written_in_brackets(terrains):
         server.cleanup()
 
 
-def _tiny_geotiff(path, geo_key_as_double):
+def _tiny_geotiff(path, geo_key_as_double, key_directory=None):
     """A 41 x 31 16-bit GeoTIFF, one strip, geographic, written by hand; the GCS geokey as a
-    SHORT (right) or, with geo_key_as_double, pointing into GeoDoubleParams (malformed)."""
+    SHORT (right) or, with geo_key_as_double, pointing into GeoDoubleParams (malformed); or the
+    GeoKeyDirectory given."""
     w, h = 41, 31
     data = bytes(2 * w * h)
     tags = [(256, 4, [w]), (257, 4, [h]), (258, 3, [16]), (259, 3, [1]), (262, 3, [1]), (273, 4, [8]),
@@ -254,7 +255,7 @@ def _tiny_geotiff(path, geo_key_as_double):
     if geo_key_as_double:
         tags += [(34735, 3, [1, 1, 0, 2, 1024, 0, 1, 2, 2048, 34736, 1, 0]), (34736, 12, [4326.0])]
     else:
-        tags += [(34735, 3, [1, 1, 0, 2, 1024, 0, 1, 2, 2048, 0, 1, 4326])]
+        tags += [(34735, 3, key_directory or [1, 1, 0, 2, 1024, 0, 1, 2, 2048, 0, 1, 4326])]
     fmt = {3: "H", 4: "I", 12: "d"}
     ifd_off = 8 + len(data)
     extra_off = ifd_off + 2 + 12 * len(tags) + 4
@@ -356,3 +357,14 @@ def test_a_geographic_grid_past_the_poles_is_refused(tmp_path):
     ok = tl.random_grid("polar", 9, 9, rng, "f32le", dx=1.0, dz=1.0)
     tl.write_terrain(tmp_path / "polar", ok, extra={"origin": {"x": 10.0, "z": 90.0}, "geo": {"type": "geographic"}})
     tl.Server([ok.manifest_path]).cleanup()
+
+
+def test_a_broken_geokey_directory_is_one_line_with_libgeotiffs_reason(tmp_path):
+    """libgeotiff printed its reason on a line of its own, and ours said only "cannot read"."""
+    bad = tmp_path / "keys.tif"
+    _tiny_geotiff(bad, geo_key_as_double=False, key_directory=[1, 1, 0, 2, 1024, 0, 0, 2, 2048, 0, 1, 4326])
+    p = tl.run_cli(["--port", "0", bad])
+    assert p.returncode == 1, p
+    lines = p.stderr.strip().splitlines()
+    assert len(lines) == 1, p.stderr
+    assert str(bad) in lines[0] and "cannot read GeoTIFF keys: " in lines[0] and "count=0" in lines[0], p.stderr
