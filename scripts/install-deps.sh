@@ -6,8 +6,8 @@ set -euo pipefail
 
 packages=(
   build-essential g++ cmake ninja-build pkg-config git curl ca-certificates
-  libgeographiclib-dev libopenimageio-dev openimageio-tools libcpp-httplib-dev
-  nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev libgeotiff-dev libtiff-dev
+  libgeographiclib-dev libopenimageio-dev libcpp-httplib-dev
+  nlohmann-json3-dev libgtest-dev libbenchmark-dev libgeotiff-dev libtiff-dev
   python3 python3-venv python3-pip
 )
 
@@ -26,5 +26,6 @@ if ((${#missing[@]})); then
   [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
   echo "installing: ${missing[*]}"
   "${sudo_cmd[@]}" apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  # sudo resets the environment, so DEBIAN_FRONTEND goes through env(1).
+  "${sudo_cmd[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi

@@ -22,8 +22,8 @@ jobs=$(nproc)
 steps=("$@")
 ((${#steps[@]})) || steps=(asan tsan)
 
-# The runtime options: every report is fatal, leaks included; no report is
-# ignored by a suppression file.
+# The runtime options: every report is fatal, leaks included; the suppression
+# files hold third-party reports only, each with its reason.
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$PWD/fuzz/lsan.supp"   # third-party leaks only; the file says which

@@ -45,15 +45,22 @@ function armDeadline() {
   deadline.unref();
 }
 
+// scripts/test.sh installs Chromium; this covers a ctest run on a machine
+// without it (with sudo when not root, as scripts/install-deps.sh does).
 function ensureChromium() {
   if (existsSync(CHROMIUM)) return;
-  log('installing chromium (apt-get install -y chromium)');
-  const env = { ...process.env, DEBIAN_FRONTEND: 'noninteractive' };
+  const asRoot = process.getuid && process.getuid() === 0;
+  const apt = (args) =>
+    // sudo resets the environment, so the variable goes through env(1).
+    execFileSync(asRoot ? 'env' : 'sudo', [...(asRoot ? [] : ['-n', 'env']), 'DEBIAN_FRONTEND=noninteractive', 'apt-get', ...args], {
+      stdio: 'inherit',
+    });
+  log(`installing chromium (${asRoot ? '' : 'sudo '}apt-get install -y chromium)`);
   try {
-    execFileSync('apt-get', ['install', '-y', 'chromium'], { stdio: 'inherit', env });
+    apt(['install', '-y', 'chromium']);
   } catch {
-    execFileSync('apt-get', ['update'], { stdio: 'inherit', env });
-    execFileSync('apt-get', ['install', '-y', 'chromium'], { stdio: 'inherit', env });
+    apt(['update']);
+    apt(['install', '-y', 'chromium']);
   }
 }
 
