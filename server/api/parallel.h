@@ -17,14 +17,16 @@
 #include <vector>
 
 #include "core/tile_cache.h"
+#include "core/usable_cores.h"
 
 namespace terrain::api {
 
 constexpr size_t kParallelMinItems = 2048;
 constexpr unsigned kMaxWorkers = 16;
 
-// The cores one request's work may use: at least 1, at most kMaxWorkers.
-inline unsigned WorkerCores() { return std::max(1u, std::min(std::thread::hardware_concurrency(), kMaxWorkers)); }
+// The cores one request's work may use: at least 1, at most kMaxWorkers
+// (UsableCores: the affinity mask and the container's CPU quota, not the host's cores).
+inline unsigned WorkerCores() { return std::min(UsableCores(), kMaxWorkers); }
 
 template <typename Fn>
 void ParallelFor(size_t n, Fn&& fn) {

@@ -11,6 +11,7 @@
 #include "io/geotiff.h"
 #include "io/hgt_folder.h"
 #include "io/tile_reader.h"
+#include "core/usable_cores.h"
 
 namespace terrain {
 namespace {
@@ -40,7 +41,7 @@ std::vector<std::optional<Result<T>>> ForEachTile(const Manifest& m, ReadFn read
       }
     }
   };
-  const size_t workers = std::min<size_t>({n, std::max(1u, std::thread::hardware_concurrency()), 8});
+  const size_t workers = std::min<size_t>({n, UsableCores(), 8});
   if (workers <= 1) {
     for (size_t i = 0; i < n && i < first_failed.load(); ++i) read_one(i);
     return out;

@@ -3,6 +3,8 @@
 // any worker on the caller, ParallelParts one from the calling thread's part.
 #include "api/parallel.h"
 
+#include <sched.h>
+
 #include <atomic>
 #include <chrono>
 #include <stdexcept>
@@ -14,6 +16,32 @@
 
 namespace terrain::api {
 namespace {
+
+TEST(UsableCores, ACgroupV2QuotaIsRoundedUpToWholeCores) {
+  EXPECT_EQ(CoresOfCpuMax("100000 100000\n"), 1u);
+  EXPECT_EQ(CoresOfCpuMax("150000 100000\n"), 2u);  // 1.5 CPUs: two threads share them
+  EXPECT_EQ(CoresOfCpuMax("50000 100000"), 1u);      // half a CPU is still one thread
+  EXPECT_EQ(CoresOfCpuMax("400000 100000\n"), 4u);
+  EXPECT_EQ(CoresOfCpuMax("max 100000\n"), std::nullopt);  // no quota
+  for (const char* bad : {"", "\n", "100000", "abc 100000", "100000 0", "-1 100000", "100000 100000 7"}) {
+    EXPECT_EQ(CoresOfCpuMax(bad), std::nullopt) << '"' << bad << '"';
+  }
+}
+
+TEST(UsableCores, ACgroupV1QuotaIsRoundedUpAndMinusOneIsNone) {
+  EXPECT_EQ(CoresOfCfsQuota("100000\n", "100000\n"), 1u);
+  EXPECT_EQ(CoresOfCfsQuota("250000\n", "100000\n"), 3u);
+  EXPECT_EQ(CoresOfCfsQuota("-1\n", "100000\n"), std::nullopt);
+  EXPECT_EQ(CoresOfCfsQuota("", ""), std::nullopt);  // no such files
+}
+
+TEST(UsableCores, NoMoreThanTheAffinityMaskAndAtLeastOne) {
+  cpu_set_t set;
+  ASSERT_EQ(sched_getaffinity(0, sizeof set, &set), 0);
+  EXPECT_GE(UsableCores(), 1u);
+  EXPECT_LE(UsableCores(), unsigned(CPU_COUNT(&set)));
+  EXPECT_EQ(WorkerCores(), std::min(UsableCores(), kMaxWorkers));
+}
 
 TEST(ParallelFor, EveryIndexRunsOnce) {
   for (size_t n : {size_t(0), size_t(1), kParallelMinItems - 1, kParallelMinItems, size_t(100003)}) {
