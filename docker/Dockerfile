@@ -56,6 +56,9 @@ COPY --from=build /src/build/bin/terrain-server /usr/local/bin/terrain-server
 # The sample terrain (data/README.md), owned by root and read-only to the server. Mount your
 # own tiles over /data (read-only) to serve them instead.
 COPY data/ /data/
+# The viewer served at / (README "Viewer"): the built bundle, committed in web/dist, so no npm.
+COPY web/dist/ /usr/share/terrain/web/
+ENV TERRAIN_WEB_DIR=/usr/share/terrain/web
 
 USER 10001:10001
 # With flags but no terrain named, the server serves $TERRAIN_DATA_DIR.
@@ -63,7 +66,8 @@ ENV TERRAIN_DATA_DIR=/data
 EXPOSE 8080
 # SIGTERM (Docker's default stop signal) stops it gracefully: requests in flight finish.
 STOPSIGNAL SIGTERM
-HEALTHCHECK --interval=10s --timeout=3s --start-period=30s --retries=3 \
+# Every tile is loaded before the server listens: 300 s of start, as the Kubernetes startup probe.
+HEALTHCHECK --interval=10s --timeout=3s --start-period=300s --retries=3 \
   CMD ["curl", "-fsS", "--max-time", "2", "-o", "/dev/null", "http://127.0.0.1:8080/healthz"]
 ENTRYPOINT ["terrain-server", "--host", "0.0.0.0", "--port", "8080"]
 CMD ["/data"]

@@ -63,13 +63,15 @@ start_nginx() {  # name nreplicas -> prints the port
     echo "}"
   } >"$d/upstream.conf"
   nginx -p "$d" -c "$d/nginx.conf" -e stderr -g "pid $d/nginx.pid;" 2>"$d/error.log"
-  for _ in $(seq 100); do curl -fs "http://127.0.0.1:$port/healthz" >/dev/null && break; sleep 0.1; done
-  echo "$port"
+  for _ in $(seq 100); do curl -fs "http://127.0.0.1:$port/healthz" >/dev/null && { echo "$port"; return; }; sleep 0.1; done
+  echo "nginx ($1) did not answer on port $port: $(tail -5 "$d/error.log")" >&2
+  return 1
 }
+# Daemonised nginx masters: stopped at exit through their pid files (set before either starts,
+# so a failure in between stops the first).
+trap 'for d in one group; do [ -f "$T/$d/nginx.pid" ] && kill -QUIT "$(cat "$T/$d/nginx.pid")" 2>/dev/null || true; done; cleanup' EXIT
 P1=$(start_nginx one 1)
 PN=$(start_nginx group "$REPLICAS")
-# Daemonised nginx masters: stop them at exit through their pid files.
-trap 'for d in one group; do [ -f "$T/$d/nginx.pid" ] && kill -QUIT "$(cat "$T/$d/nginx.pid")" 2>/dev/null || true; done; cleanup' EXIT
 
 echo "machine: $(nproc) cores; load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
 echo "replicas on ${ports[*]}; nginx(1) on $P1; nginx($REPLICAS) on $PN"

@@ -2,10 +2,11 @@
 #
 #   docker compose -f docker/docker-compose.yml up --build -d     # http://127.0.0.1:8080
 #   docker compose -f docker/docker-compose.yml up -d --scale terrain=5 \
-#     && docker compose -f docker/docker-compose.yml exec nginx nginx -s reload
+#     && docker compose -f docker/docker-compose.yml exec nginx \
+#          nginx -p /var/cache/nginx/ -c /etc/nginx/terrain/nginx.conf -g 'pid /tmp/nginx.pid;' -s reload
 #
 # nginx resolves the service name `terrain` to every replica's address when it starts (and on
-# reload): see nginx/upstream.conf. No Docker engine runs on the project's machines, so this file
+# reload; also reload after a rebuild or a replica's restart): see nginx/upstream.conf. No Docker engine runs on the project's machines, so this file
 # has not been run there; docker/README.md says what was checked instead.
 services:
   terrain:

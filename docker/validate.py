@@ -3,11 +3,13 @@
 
     python3 docker/validate.py [path/to/terrain-server]
 
-Needs PyYAML (Debian: python3-yaml). Checks that every manifest parses and that the files agree
-with each other and with the server: ports, probe paths, labels and selectors, the HPA target,
-the non-root uid, the compose mounts and the nginx includes; then starts the real binary with
-the flags the Dockerfile / compose / Deployment give it (on a free loopback port) and asks it
-the probe paths, with the HEALTHCHECK's own curl command line.
+Needs PyYAML (the test venv has it: ctest docker_validate; or Debian's python3-yaml). Checks
+that every manifest parses and that the files agree with each other and with the server: ports,
+probe paths, labels and selectors, the HPA target and the disruption budget, the non-root uid,
+the compose mounts, the nginx includes and its worker/keep-alive sizing against --threads, the
+viewer in the image; then starts the real binary with the flags the Dockerfile / compose /
+Deployment give it (on a free loopback port) and asks it the probe paths, with the
+HEALTHCHECK's own curl command line, and the viewer.
 """
 from __future__ import annotations
 
@@ -61,6 +63,9 @@ hc_cmd = json.loads(hc.group(1)) if hc else []
 check(bool(hc_cmd) and hc_cmd[0] == "curl" and hc_cmd[-1].endswith(":8080/healthz"),
       f"HEALTHCHECK {hc_cmd}")
 check(re.search(r"^\s+curl \\$", dockerfile, re.M) is not None, "curl is installed in the runtime stage")
+web_dir = re.search(r"^ENV TERRAIN_WEB_DIR=(\S+)", dockerfile, re.M)
+check(web_dir is not None and re.search(rf"^COPY web/dist/ {re.escape(web_dir.group(1))}/?$", dockerfile, re.M) is not None,
+      "the runtime stage copies the viewer (web/dist) to $TERRAIN_WEB_DIR")
 # Every COPY source of the build context exists and is let through by .dockerignore.
 ignore = (REPO / ".dockerignore").read_text().split()
 allowed = [p[1:].rstrip("/") for p in ignore if p.startswith("!")]
@@ -99,15 +104,27 @@ check("listen 80;" in (DOCKER / "nginx" / "listen.conf").read_text() and "8080:8
 check(not re.search(r"^\s*pid\s", conf, re.M), "nginx.conf sets no pid (given with -g)")
 threads = int(terrain["command"][terrain["command"].index("--threads") + 1])
 keepalive = int(re.search(r"keepalive (\d+);", upstream).group(1))
-check(threads >= 4 * keepalive, f"--threads {threads} >= 4 x upstream keepalive {keepalive} (2 nginx workers, headroom)")
+workers_m = re.search(r"^worker_processes (\d+);", conf, re.M)
+check(workers_m is not None, "nginx.conf sets a fixed worker_processes (auto counts the host's cores, not the container's)")
+workers = int(workers_m.group(1)) if workers_m else 0
+# Each worker's idle keep-alive connections hold a replica thread each (all on one replica when
+# the others are down); 32 more for requests in flight.
+check(threads >= workers * keepalive + 32,
+      f"--threads {threads} >= {workers} nginx workers x upstream keepalive {keepalive} + 32 in flight")
+check("http_503" not in conf, "nginx does not retry 503 (tile_unavailable is the same on every replica)")
+check(re.search(r"location \^~ /admin/ \{\s*default_type application/json;\s*return 403", conf) is not None,
+      "nginx refuses /admin/ (the replicas trust loopback callers)")
 
 # ---------------------------------------------------------------------------- Kubernetes
 docs = {}
-for name in ("deployment.yaml", "service.yaml", "hpa.yaml"):
+for name in ("deployment.yaml", "service.yaml", "hpa.yaml", "pdb.yaml"):
     for d in load_all(DOCKER / "k8s" / name):
         docs[d["kind"]] = d
 dep, service, hpa = docs.get("Deployment"), docs.get("Service"), docs.get("HorizontalPodAutoscaler")
-check(dep is not None and service is not None and hpa is not None, "Deployment, Service, HorizontalPodAutoscaler present")
+pdb = docs.get("PodDisruptionBudget")
+check(dep is not None and service is not None and hpa is not None and pdb is not None,
+      "Deployment, Service, HorizontalPodAutoscaler, PodDisruptionBudget present")
+check("replicas" not in dep["spec"], "the Deployment leaves its replica count to the HPA (kubectl apply would reset it)")
 check(dep["apiVersion"] == "apps/v1" and service["apiVersion"] == "v1" and hpa["apiVersion"] == "autoscaling/v2",
       "apiVersions apps/v1, v1, autoscaling/v2")
 tmpl = dep["spec"]["template"]
@@ -129,6 +146,9 @@ check(tmpl["spec"]["securityContext"]["runAsUser"] == uid and tmpl["spec"]["secu
 tgt = hpa["spec"]["scaleTargetRef"]
 check(tgt["kind"] == "Deployment" and tgt["name"] == dep["metadata"]["name"], f"HPA targets the Deployment: {tgt}")
 check(hpa["spec"]["minReplicas"] <= hpa["spec"]["maxReplicas"], "HPA min <= max")
+check(pdb["apiVersion"] == "policy/v1" and pdb["spec"]["minAvailable"] < hpa["spec"]["minReplicas"]
+      and all(labels.get(k) == v for k, v in pdb["spec"]["selector"]["matchLabels"].items()),
+      "the PodDisruptionBudget selects the pods and lets a drain evict one of the HPA's minimum")
 
 # ---------------------------------------------------------------------------- the real binary
 binary = Path(sys.argv[1] if len(sys.argv) > 1 else REPO / "build" / "bin" / "terrain-server")
@@ -137,7 +157,8 @@ if not os.access(binary, os.X_OK):
 else:
     # The compose flags, with the Dockerfile's ENTRYPOINT host/port swapped for loopback/free.
     flags = [a for a in terrain["command"] if a != "/data"]
-    env = dict(os.environ, TERRAIN_DATA_DIR=str(REPO / "data"))   # the image's ENV, on this tree
+    # The image's ENV, on this tree.
+    env = dict(os.environ, TERRAIN_DATA_DIR=str(REPO / "data"), TERRAIN_WEB_DIR=str(REPO / "web" / "dist"))
     proc = subprocess.Popen([str(binary), "--host", "127.0.0.1", "--port", "0", *flags], env=env,
                             stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
     try:
@@ -149,6 +170,9 @@ else:
             health = [a.replace("127.0.0.1:8080", "127.0.0.1:" + port) for a in hc_cmd]
             r = subprocess.run(health, timeout=10)
             check(r.returncode == 0, f"the HEALTHCHECK command succeeds: {shlex.join(health)}")
+            r = subprocess.run(["curl", "-fsS", "--max-time", "2", f"http://127.0.0.1:{port}/"],
+                               capture_output=True, text=True, timeout=10)
+            check(r.returncode == 0 and "<html" in r.stdout.lower(), "the viewer answers at / from $TERRAIN_WEB_DIR")
             for path in (rp["path"], lp["path"]):
                 r = subprocess.run(["curl", "-fsS", "--max-time", "2", f"http://127.0.0.1:{port}{path}"],
                                    capture_output=True, text=True, timeout=10)

@@ -10,7 +10,8 @@ metadata:
   labels:
     app.kubernetes.io/name: terrain-server
 spec:
-  replicas: 2
+  # No `replicas`: the HPA (hpa.yaml, 2-10) owns the count; a value here would be reset by
+  # every `kubectl apply`.
   revisionHistoryLimit: 3
   selector:
     matchLabels:
@@ -59,12 +60,15 @@ spec:
             timeoutSeconds: 2
             failureThreshold: 2
           livenessProbe:
+            # Lenient: a probe waits for a free worker like any request, so a pod whose 64
+            # workers are all busy (or held by 64 keep-alive clients) answers late. Readiness
+            # takes it out of the Service meanwhile; liveness restarts it only after a minute.
             httpGet:
               path: /healthz
               port: http
             periodSeconds: 10
-            timeoutSeconds: 3
-            failureThreshold: 3
+            timeoutSeconds: 5
+            failureThreshold: 6
           startupProbe:
             # Every tile is loaded before the server listens: allow big terrains 5 minutes.
             httpGet:

@@ -6,3 +6,9 @@ add_test(NAME docker_nginx
 set_tests_properties(docker_nginx PROPERTIES
   ENVIRONMENT "TERRAIN_SERVER=$<TARGET_FILE:terrain-server>"
   TIMEOUT 240)
+
+# docker/validate.py: the static cross-checks of the Dockerfile, compose file, nginx config and
+# Kubernetes manifests, then the real binary started with their flags and asked their probes.
+add_test(NAME docker_validate
+  COMMAND ${PROJECT_SOURCE_DIR}/.venv/bin/python ${PROJECT_SOURCE_DIR}/docker/validate.py $<TARGET_FILE:terrain-server>)
+set_tests_properties(docker_validate PROPERTIES TIMEOUT 60)

@@ -26,7 +26,6 @@ import re
 import select
 import shutil
 import signal
-import socket
 import struct
 import subprocess
 import tempfile
@@ -123,26 +122,37 @@ class Replica:
         self.starts = 0
 
     def start(self) -> None:
-        """Starts it on self.port (0 the first time: a free port; then the same one again)."""
+        """Starts it: the first time on a port outside the ephemeral range (see upstream_port), a
+        new one if that is taken; after that on the same port again (nginx's upstream names it).
+        A bind that fails (EADDRINUSE: "cannot listen") is retried until a deadline."""
         self.starts += 1
         log = open(self.log_path, "ab")
-        args = [self.binary, "--host", "127.0.0.1", "--port", str(self.port), "--threads", "128", "--no-access-log",
-                str(DATA)]
-        for attempt in range(20):
-            self.proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=log, stdin=subprocess.DEVNULL)
-            line = read_line(self.proc, 20)
-            m = re.match(r"listening on http://127\.0\.0\.1:(\d+)$", line)
-            if m:
-                self.port = int(m.group(1))
-                log.close()
-                return
-            # Same port again right after a kill: retry a few times if the bind raced.
-            self.proc.kill()
-            self.proc.wait(timeout=10)
-            time.sleep(0.1)
-        log.close()
-        raise RuntimeError(f"replica {self.index} did not start on port {self.port}: "
-                           f"{self.log_path.read_text(errors='replace')[-2000:]}")
+        first = self.port == 0
+        deadline = time.monotonic() + 30
+        try:
+            while True:
+                if first:
+                    self.port = upstream_port()
+                args = [self.binary, "--host", "127.0.0.1", "--port", str(self.port), "--threads", "128",
+                        "--no-access-log", str(DATA)]
+                log.flush()
+                mark = self.log_path.stat().st_size
+                self.proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=log, stdin=subprocess.DEVNULL)
+                line = read_line(self.proc, 20)
+                m = re.match(r"listening on http://127\.0\.0\.1:(\d+)$", line)
+                if m and int(m.group(1)) == self.port:
+                    return
+                self.proc.kill()
+                self.proc.wait(timeout=10)
+                with open(self.log_path, "rb") as f:
+                    f.seek(mark)
+                    why = f.read().decode(errors="replace")
+                if "cannot listen" not in why or time.monotonic() > deadline:
+                    raise RuntimeError(f"replica {self.index} did not start on port {self.port}: {line!r} "
+                                       f"{self.log_path.read_text(errors='replace')[-2000:]}")
+                time.sleep(0.2)  # the port is busy: another one (first start) or the same one later
+        finally:
+            log.close()
 
     @property
     def url(self) -> str:
@@ -172,10 +182,20 @@ class Replica:
         return total
 
 
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
+def upstream_port() -> int:
+    """A random loopback port outside the kernel's ephemeral range (ip_local_port_range), not
+    bound here: whoever gets it binds it, and retries with another on EADDRINUSE. Outside that
+    range no outgoing connection (the load's, nginx's) and no --port 0 server can be given the
+    port as its own, so a replica restarted on its port after a kill finds it free (a port in the
+    range could meanwhile be the local end of a keep-alive connection for the rest of the test)."""
+    try:
+        lo, hi = map(int, Path("/proc/sys/net/ipv4/ip_local_port_range").read_text().split())
+    except (OSError, ValueError):
+        lo, hi = 32768, 60999
+    ranges = [r for r in ((max(1024, lo - 12000), lo - 1), (hi + 1, min(65535, hi + 12000))) if r[1] - r[0] >= 1000]
+    assert ranges, (lo, hi)
+    a, b = random.choice(ranges)
+    return random.randint(a, b)
 
 
 class Group:
@@ -202,7 +222,7 @@ class Group:
         assert "127.0.0.1" in block and "terrain:8080" not in block, block
         (self.dir / "upstream.conf").write_text("# written by tests/docker/test_nginx_lb.py\n" + block + "\n")
         for attempt in range(5):
-            self.port = free_port()
+            self.port = upstream_port()
             (self.dir / "listen.conf").write_text(f"listen 127.0.0.1:{self.port};\n")
             self.nginx = subprocess.Popen(
                 [nginx, "-p", str(self.dir), "-c", str(self.dir / "nginx.conf"), "-e", "stderr",
@@ -285,11 +305,36 @@ def test_config_is_the_repositorys_file(group):
                          capture_output=True, text=True, timeout=20)
     assert out.returncode == 0, out.stderr
     text = NGINX_CONF.read_text()
-    for directive in ("proxy_next_upstream error timeout http_502 http_503 non_idempotent;",
+    for directive in ("proxy_next_upstream error timeout http_502 non_idempotent;",
                       "proxy_http_version 1.1;", 'proxy_set_header Connection "";',
                       "include upstream.conf;", "include listen.conf;"):
         assert directive in text, directive
     assert re.search(r"^\s*keepalive \d+;", (group.dir / "upstream.conf").read_text(), re.M)
+
+
+def test_admin_routes_are_refused_through_nginx(group):
+    """The replicas take /admin/reload from loopback callers without a token, and behind an nginx
+    on the same host every caller is loopback: nginx answers 403 itself, in the API's error
+    shape, and no replica sees the request."""
+    for path in ("/admin/reload", "/admin/", "/admin/reload?x=1"):
+        r = requests.post(group.url + path, timeout=10)
+        assert r.status_code == 403, (path, r.status_code, r.text)
+        assert r.headers["Content-Type"].startswith("application/json"), r.headers
+        assert r.json()["error"]["code"] == "forbidden", r.text
+    # A replica asked directly does reload (so the 403 above is nginx's, not the server's).
+    direct = requests.post(group.replicas[0].url + "/admin/reload", timeout=30)
+    assert direct.status_code == 200, direct.text
+
+
+def test_nginx_errors_are_json(group):
+    """A body past client_max_body_size (64m, the server's --max-body-mb) is refused by nginx
+    itself, as JSON like the server's own 413."""
+    body = b"\0" * (64 * 1024 * 1024 + 16)
+    r = requests.post(group.url + f"/v1/terrains/{TERRAIN}/heights", data=body,
+                      headers={"Content-Type": "application/octet-stream"}, timeout=60)
+    assert r.status_code == 413, r.status_code
+    assert r.headers["Content-Type"].startswith("application/json"), r.headers
+    assert r.json()["error"]["code"] == "body_too_large", r.text
 
 
 def test_requests_spread_over_replicas(group, reference):
