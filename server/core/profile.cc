@@ -76,7 +76,8 @@ Result<ProfileSpacing> PlanProfileSpacing(double total, bool by_spacing, double 
   plan.step = by_spacing ? spacing : total / double(samples - 1);
   plan.count = plan.step > 0 ? std::floor(total / plan.step) + 1 : 1;
   if (plan.count > double(max_samples) || double(vertices) > double(max_samples)) {
-    return ResourceExhausted("the profile would have " + FormatCount(plan.count + double(vertices)) +
+    // The spaced samples or the vertices alone: a vertex on a spaced sample merges with it.
+    return ResourceExhausted("the profile would have at least " + FormatCount(std::max(plan.count, double(vertices))) +
                              " samples, more than the limit of " + std::to_string(max_samples) +
                              "; use a larger spacing or fewer samples");
   }

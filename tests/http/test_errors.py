@@ -55,11 +55,12 @@ def test_invalid_parameter_in_body(api, body):
     assert_error(post_json_text(api, body), 400, "invalid_parameter")
 
 
-@pytest.mark.parametrize("body", ["[]", "null", "5", '"points"', "[[1, 2]]"])
+@pytest.mark.parametrize("body", ["[]", "null", "5", '"points"', "[[1, 2]]", '  ["points"]'])
 def test_body_that_is_not_an_object(api, body):
-    r = post_json_text(api, body)
-    assert r.status_code == 400
-    assert r.json()["error"]["code"] in ("invalid_json", "invalid_parameter")
+    # The heights parser reads the body in one pass and expects '{' first (points_parser.cc):
+    # anything else is a malformed body for this route, invalid_json (API.md 4), at byte 0.
+    msg = assert_error(post_json_text(api, body), 400, "invalid_json")
+    assert "must be a JSON object" in msg, msg
 
 
 @pytest.mark.parametrize("body", ["{}", " { } ", '{"points": [{"lat": 1}]}'])
@@ -115,28 +116,60 @@ def test_not_found(api, method, path):
     assert_error(api.request(method, path, **kw), 404, "not_found")
 
 
-# Routes of API.md sections 4-6: the ones the server does not document in
-# /openapi.json yet must answer 404 not_found (those it documents are checked
-# in test_routes.py's OpenAPI test).
-SPEC_ROUTES = [("POST", "/v1/terrains/{name}/place"), ("POST", "/v1/terrains/{name}/profile"),
-               ("POST", "/v1/terrains/{name}/raycast"), ("GET", "/v1/terrains/{name}/mesh"),
-               ("GET", "/v1/terrains/{name}/hillshade.png"), ("GET", "/api/v1/lookup"),
-               ("POST", "/api/v1/lookup"), ("GET", "/v1/{name}")]
+# Every route of API.md sections 3-6, as a request it accepts, with the status that request
+# must get. A route the server does not serve answers 404 not_found instead (or 405 when its
+# path is served for another method), so each of these fails if its route goes missing.
+SPEC_ROUTE_REQUESTS = [
+    ("GET", "/healthz", None, 200), ("GET", "/readyz", None, 200), ("GET", "/metrics", None, 200),
+    ("GET", "/openapi.json", None, 200), ("GET", "/v1/terrains", None, 200), ("GET", "/v1/terrains/rand", None, 200),
+    ("GET", "/v1/terrains/rand/height?x=0&z=0", None, 200),
+    ("POST", "/v1/terrains/rand/heights", {"points": [[0, 0]]}, 200),
+    ("POST", "/v1/terrains/rand/place", {"objects": [{"x": 0, "z": 0}]}, 200),
+    ("POST", "/v1/terrains/rand/profile", {"path": [[0, 0], [1, 0]], "samples": 2}, 200),
+    ("POST", "/v1/terrains/rand/raycast", {"rays": [{"origin": [0, 1e4, 0], "direction": [0, -1, 0]}]}, 200),
+    ("GET", "/v1/terrains/rand/mesh?step=8", None, 200),
+    ("GET", "/v1/terrains/rand/hillshade.png?width=4&height=4", None, 200),
+    ("GET", "/", None, 200),
+]
 
 
-@pytest.mark.parametrize("method,path", SPEC_ROUTES)
-def test_spec_routes_not_implemented_are_not_found(api, method, path):
-    documented = api.get("/openapi.json").json()["paths"]
-    if method.lower() in documented.get(path, {}):
-        pytest.skip(f"{method} {path} is implemented (documented in /openapi.json)")
-    concrete = path.replace("{name}", "rand")
-    if path == "/v1/{name}":
-        concrete = "/v1/rand?locations=1,2"  # Open Topo Data form (geo terrains only)
-    kw = {"json": {}} if method == "POST" else {}
-    r = api.request(method, concrete, **kw)
-    if path == "/v1/{name}" and r.status_code == 400:
-        return  # implemented and refusing a terrain without geo-referencing
-    assert_error(r, 404, "not_found")
+@pytest.mark.parametrize("method,path,body,status", SPEC_ROUTE_REQUESTS,
+                         ids=[f"{m} {p.split('?')[0]}" for m, p, _, _ in SPEC_ROUTE_REQUESTS])
+def test_every_spec_route_is_served(api, method, path, body, status):
+    r = api.request(method, path, **({"json": body} if body is not None else {}))
+    assert r.status_code == status, f"{method} {path}: {r.status_code} {r.text[:300]}"
+
+
+# The compatibility routes (API.md 5) on a server whose terrains are not geo-referenced: served,
+# and refusing in their own error shapes with a message that says why.
+@pytest.mark.parametrize("method", ["GET", "POST"])
+def test_open_topo_data_route_refuses_a_terrain_without_geo(api, method):
+    if method == "GET":
+        r = api.get("/v1/rand?locations=1,2")
+    else:
+        r = api.post("/v1/rand", json={"locations": "1,2"})
+    assert r.status_code == 400, r.text
+    assert r.headers["Content-Type"] == JSON_CT
+    assert r.json() == {"status": "INVALID_REQUEST",
+                        "error": "Dataset 'rand' is not geo-referenced, so it has no lat/lon; use "
+                                 "/v1/terrains/rand/height?x=..&z=.. instead."}
+
+
+def test_open_topo_data_route_names_an_unknown_dataset(api):
+    r = api.get("/v1/nosuch?locations=1,2")
+    assert r.status_code == 400, r.text
+    assert r.json() == {"status": "INVALID_REQUEST", "error": "Dataset 'nosuch' is not served here; see /v1/terrains."}
+
+
+@pytest.mark.parametrize("method", ["GET", "POST"])
+def test_open_elevation_route_without_geo_terrains(api, method):
+    if method == "GET":
+        r = api.get("/api/v1/lookup?locations=1,2")
+    else:
+        r = api.post("/api/v1/lookup", json={"locations": [{"latitude": 1, "longitude": 2}]})
+    assert r.status_code == 400, r.text
+    assert r.headers["Content-Type"] == JSON_CT
+    assert r.json() == {"error": "This server has no geo-referenced terrain to look up."}
 
 
 def test_out_of_bounds_single_point(api, terrains):

@@ -748,3 +748,36 @@ def test_raycast_bad_body(api, limits_api):
                  413, "too_many_points")
     ok = limits_api.post("/v1/terrains/rand/raycast", json={"rays": [ray] * LIMIT_POINTS})
     assert ok.status_code == 200 and len(ok.json()["hits"]) == LIMIT_POINTS
+
+
+def test_profile_spacing_at_the_limit(limits_api, terrains):
+    """The limit reached through spacing (profile.cc): floor(length / spacing) + 1 spaced
+    samples, merged with the path's vertices. Spacing 1/16 and lengths that are multiples of it
+    keep every quotient exact. 999 spacings: 1000 samples, the end vertex being the last one
+    (200). 1000 spacings: 1001 spaced samples (413 before sampling). 999.5 spacings: 1000 spaced
+    samples plus the end vertex between two of them, 1001 in the answer (413 after merging)."""
+    g = terrains["rand"]
+    spacing = 1.0 / 16
+    b = g.bounds()
+
+    def path(n_spacings):
+        length = n_spacings * spacing
+        x0 = -0.5 * length
+        assert b["min_x"] <= x0 and x0 + length <= b["max_x"]
+        return [[x0, 0.3], [x0 + length, 0.3]]
+
+    r = limits_api.post("/v1/terrains/rand/profile", json={"path": path(999), "spacing": spacing})
+    assert r.status_code == 200, r.text[:300]
+    samples = r.json()["samples"]
+    assert len(samples) == LIMIT_POINTS
+    assert [s["distance"] for s in samples] == [k * spacing for k in range(LIMIT_POINTS)]
+    x0 = path(999)[0][0]
+    for s in samples[::97] + samples[-1:]:
+        assert s["x"] == x0 + s["distance"] and s["z"] == 0.3, s
+        assert s["height"] == g.height(s["x"], s["z"]), s
+    # The plan's check (the spaced samples alone: 1001, the end vertex merging with the last),
+    # then the merged answer's.
+    for n, said in ((1000, "the profile would have at least 1001 samples"), (999.5, "the profile has 1001 samples")):
+        msg = assert_error(limits_api.post("/v1/terrains/rand/profile", json={"path": path(n), "spacing": spacing}),
+                           413, "too_many_points")
+        assert said in msg and f"more than the limit of {LIMIT_POINTS}" in msg, (n, msg)

@@ -29,11 +29,40 @@ class Case:
     status: int = 400
     code: str | None = None  # None: a compat route with its own error form (JSON, status only)
     chunked: bool = False
+    # For a success: checks the answer's body, called as expect(body_bytes, oracle) where
+    # oracle(x, z) is the rand terrain's height from terrain_testlib (None: no height).
+    expect: object = None
 
 
-def json_case(name, route, body, status=400, code=None, ctype="application/json"):
+def json_case(name, route, body, status=400, code=None, ctype="application/json", expect=None):
     data = body if isinstance(body, bytes) else body.encode()
-    return Case(name, "POST", f"/v1/terrains/rand/{route}", data, {"Content-Type": ctype}, status, code)
+    return Case(name, "POST", f"/v1/terrains/rand/{route}", data, {"Content-Type": ctype}, status, code,
+                expect=expect)
+
+
+def expect_json(want):
+    """expect= for a JSON answer equal to want(oracle)."""
+    def check_body(body, oracle):
+        got = json.loads(body.decode("utf-8"))
+        assert got == want(oracle), (got, want(oracle))
+    return check_body
+
+
+def expect_binary_heights(want):
+    """expect= for a binary heights answer: float64s equal to want(oracle), None for NaN."""
+    def check_body(body, oracle):
+        got = [None if h != h else h for h in tl.unpack_heights(body)]
+        assert got == want(oracle), (got, want(oracle))
+    return check_body
+
+
+def expect_placed_id(sent_id):
+    def check_body(body, oracle):
+        got = json.loads(body.decode("utf-8"))["placements"]
+        assert len(got) == 1 and got[0]["ok"] is True, got
+        assert got[0]["id"] == sent_id, "the id is not echoed as sent"
+        assert got[0]["position"] == [1, oracle(1.0, 1.0), 1], got
+    return check_body
 
 
 def deep(n):
@@ -87,11 +116,15 @@ def matrix():
         ]
     # Numbers: huge, negative zero, out of range; per point in batches, an error for single points.
     cases += [
-        json_case("heights: 1e308 point is null", "heights", '{"points": [[1e308, 0], [-0, -0.0]]}', 200, ""),
-        json_case("heights: 1e999 point is null", "heights", '{"points": [[1e999, 0]]}', 200, ""),
-        json_case("heights: empty", "heights", '{"points": []}', 200, ""),
-        json_case("place: empty", "place", '{"objects": []}', 200, ""),
-        json_case("raycast: empty", "raycast", '{"rays": []}', 200, ""),
+        json_case("heights: 1e308 point is null", "heights", '{"points": [[1e308, 0], [-0, -0.0]]}', 200, "",
+                  expect=expect_json(lambda h: {"heights": [None, h(0.0, 0.0)]})),
+        json_case("heights: 1e999 point is null", "heights", '{"points": [[1e999, 0], [0, 0]]}', 200, "",
+                  expect=expect_json(lambda h: {"heights": [None, h(0.0, 0.0)]})),
+        json_case("heights: empty", "heights", '{"points": []}', 200, "",
+                  expect=expect_json(lambda h: {"heights": []})),
+        json_case("place: empty", "place", '{"objects": []}', 200, "",
+                  expect=expect_json(lambda h: {"placements": []})),
+        json_case("raycast: empty", "raycast", '{"rays": []}', 200, "", expect=expect_json(lambda h: {"hits": []})),
         json_case("profile: one point", "profile", '{"path": [[0, 0]]}', 400, "invalid_parameter"),
         json_case("place: 1e999", "place", '{"objects": [{"x": 1e999, "z": 0}]}', 400, "invalid_parameter"),
         # id is any JSON value, echoed back: printing one nested this deep overflowed the stack.
@@ -100,12 +133,13 @@ def matrix():
         json_case("place: deeply nested align", "place",
                   '{"objects": [{"x": 1, "z": 1, "align": ' + deep(100_000) + "}]}", 400, "invalid_parameter"),
         json_case("place: id nested 100 deep is echoed", "place",
-                  '{"objects": [{"x": 1, "z": 1, "id": ' + deep(100) + "}]}", 200, ""),
+                  '{"objects": [{"x": 1, "z": 1, "id": ' + deep(100) + "}]}", 200, "",
+                  expect=expect_placed_id(json.loads(deep(100)))),
         json_case("heights binary: 17 bytes", "heights", b"\0" * 17, 400, "invalid_parameter",
                   "application/octet-stream"),
         json_case("heights binary: NaN and huge", "heights",
                   tl.pack_points([[float("nan"), 0], [1e308, -1e308], [-0.0, 0]]), 200, "",
-                  "application/octet-stream"),
+                  "application/octet-stream", expect=expect_binary_heights(lambda h: [None, None, h(0.0, 0.0)])),
     ]
     for q, status, code in [("x=NaN&z=0", 400, "invalid_parameter"), ("x=inf&z=0", 400, "invalid_parameter"),
                             ("x=1e308&z=0", 400, "invalid_parameter"), ("x=-0&z=-0", 200, ""),
@@ -189,10 +223,13 @@ def send(server, case: Case, timeout=20.0):
     return int(lines[0].split()[1]), headers, body
 
 
-def check(case: Case, status, headers, body):
+def check(case: Case, status, headers, body, oracle=None):
     assert status == case.status, f"{case.name}: status {status}, expected {case.status}: {body[:200]!r}"
     assert b"root:" not in body
     if case.code == "":  # a success
+        if case.expect is not None:
+            assert oracle is not None, f"{case.name}: checking its body needs the oracle"
+            case.expect(body, oracle)
         return
     assert headers.get("content-type", "").startswith("application/json"), (case.name, headers)
     doc = json.loads(body.decode("utf-8"))  # strict UTF-8: the error echoes bad input safely
@@ -215,8 +252,15 @@ def hostile_server(terrains):
 
 
 @pytest.mark.parametrize("case", MATRIX, ids=[c.name for c in MATRIX])
-def test_bad_input(hostile_server, case):
-    check(case, *send(hostile_server, case))
+def test_bad_input(hostile_server, terrains, case):
+    check(case, *send(hostile_server, case), oracle=terrains["rand"].height)
+
+
+def test_the_body_checks_are_in_the_matrix():
+    # The successes whose answers are checked, not only their status (a rename must not drop one).
+    checked = {c.name for c in MATRIX if c.expect is not None}
+    assert {"heights: 1e308 point is null", "heights: 1e999 point is null",
+            "place: id nested 100 deep is echoed", "heights binary: NaN and huge"} <= checked, checked
 
 
 
@@ -267,7 +311,7 @@ def settled_usage(server) -> Kept:
 
 
 @pytest.mark.skipif(tl.server_is_sanitized(), reason="sanitizers own the heap: shadow memory, quarantine")
-def test_memory_stays_flat_under_the_matrix(measured_server):
+def test_memory_stays_flat_under_the_matrix(measured_server, terrains):
     for _ in range(3):  # warm-up: allocator arenas, thread stacks, first-use pages
         for case in MATRIX:
             send(measured_server, case)
@@ -275,7 +319,7 @@ def test_memory_stays_flat_under_the_matrix(measured_server):
     before = settled_usage(measured_server)
     for _ in range(rounds):
         for case in MATRIX:
-            check(case, *send(measured_server, case))
+            check(case, *send(measured_server, case), oracle=terrains["rand"].height)
     after = settled_usage(measured_server)
     print(f"after warm-up, then after {rounds} rounds of {len(MATRIX)} cases: {before} -> {after}")
     # It grew by 0 bytes here, quiet or loaded; the smallest block kept a request

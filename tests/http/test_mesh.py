@@ -19,7 +19,7 @@ import zlib
 import pytest
 
 import terrain_testlib as tl
-from conftest import LIMIT_POINTS
+from conftest import LIMIT_POINTS, Api
 
 GLB_MAGIC = 0x46546C67
 COMPONENTS = {5126: ("f", 4), 5125: ("I", 4), 5123: ("H", 2), 5121: ("B", 1)}
@@ -102,6 +102,11 @@ def png_size(data: bytes):
 
 def png_alpha(data: bytes):
     """The alpha channel of an 8-bit RGBA non-interlaced PNG, row by row."""
+    return [row[3::4] for row in png_rgba(data)]
+
+
+def png_rgba(data: bytes):
+    """The pixels of an 8-bit RGBA non-interlaced PNG: one bytes object (R, G, B, A, ...) per row."""
     width, height, depth, colour = png_size(data)
     assert depth == 8 and colour == 6
     at, idat = 8, b""
@@ -130,7 +135,7 @@ def png_alpha(data: bytes):
                 p = a + b - c
                 pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
                 line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
-        rows.append(bytes(line[3::4]))
+        rows.append(bytes(line))
         prev = line
     return rows
 
@@ -403,3 +408,169 @@ def test_openapi_documents_the_viewer_routes(api):
     for path in ("/v1/terrains/{name}/mesh", "/v1/terrains/{name}/hillshade.png", "/", "/viewer/viewer.js",
                  "/viewer/viewer.css"):
         assert "get" in doc["paths"][path], path
+
+
+# --------------------------------------------------------------------------
+# Limits at the exact boundary, the default format, exact normals, shading
+
+
+def test_mesh_limit_is_exactly_max_points_vertices(fresh_server, terrains):
+    """HandleMesh refuses when vertices > --max-points: a bbox of exactly 99 vertices (9 x 11
+    samples) answers with all 99; one of 100 (10 x 10) is 413. The same server's hillshade
+    counts pixels the same way: 9 x 11 answers, 10 x 10 is 413."""
+    g = terrains["rand"]
+    server = fresh_server("--max-points", 99, "--no-access-log", g.manifest_path)
+    api = Api(server)
+
+    def bbox(r0, c0, rows, cols):
+        x0, z0 = g.sample_xz(r0, c0)
+        x1, z1 = g.sample_xz(r0 + rows - 1, c0 + cols - 1)
+        return f"{x0!r},{z1!r},{x1!r},{z0!r}"  # min_x,min_z,max_x,max_z on the samples themselves
+
+    r = api.get(f"/v1/terrains/rand/mesh?bbox={bbox(3, 4, 9, 11)}")
+    assert r.status_code == 200, r.text[:300]
+    doc, pos, _, tris, eps = read_glb(r.content)
+    assert len(pos) == 99 and len(tris) == 2 * 8 * 10
+    assert (doc["extras"]["grid_rows"], doc["extras"]["grid_cols"]) == (9, 11)
+    x0, z0 = g.sample_xz(3, 4)
+    assert close(pos[0][0], x0, eps[0]) and close(pos[0][2], -z0, eps[2])
+    r = api.get(f"/v1/terrains/rand/mesh?bbox={bbox(3, 4, 10, 10)}")
+    assert r.status_code == 413, f"a 10 x 10 bbox answers {r.status_code} {r.headers.get('Content-Type')}"
+    err = r.json()["error"]
+    assert err["code"] == "too_many_points", err
+    assert "has 100 vertices, more than this server's limit of 99" in err["message"], err
+    # The same rule for the other format.
+    assert api.get(f"/v1/terrains/rand/mesh?format=obj&bbox={bbox(3, 4, 9, 11)}").status_code == 200
+    assert api.get(f"/v1/terrains/rand/mesh?format=obj&bbox={bbox(3, 4, 10, 10)}").status_code == 413
+    ok = api.get("/v1/terrains/rand/hillshade.png?width=11&height=9")
+    assert ok.status_code == 200 and png_size(ok.content)[:2] == (11, 9)
+    r = api.get("/v1/terrains/rand/hillshade.png?width=10&height=10")
+    assert r.status_code == 413 and r.json()["error"]["code"] == "too_many_points", r.text[:300]
+    api.session.close()
+
+
+def test_mesh_default_format_is_glb_of_the_whole_grid(api, terrains):
+    """API.md 6: no format, bbox or step is glb, the whole terrain, step 1."""
+    g = terrains["rand"]
+    r = api.get("/v1/terrains/rand/mesh")
+    assert r.status_code == 200, r.text[:300]
+    assert r.headers["Content-Type"] == "model/gltf-binary"
+    assert struct.unpack_from("<II", r.content, 0) == (GLB_MAGIC, 2)
+    doc, pos, normals, tris, eps = read_glb(r.content)
+    assert len(pos) == len(normals) == g.rows * g.cols
+    assert len(tris) == 2 * (g.rows - 1) * (g.cols - 1)
+    assert (doc["extras"]["grid_rows"], doc["extras"]["grid_cols"], doc["extras"]["step"]) == (g.rows, g.cols, 1)
+    for v in (0, g.cols - 1, len(pos) - g.cols, len(pos) - 1):
+        i, j = divmod(v, g.cols)
+        x, z = g.sample_xz(i, j)
+        assert close(pos[v][0], x, eps[0]) and close(pos[v][2], -z, eps[2]) and close(pos[v][1], g.value(i, j), eps[1])
+    assert r.content == get_mesh(api, "rand", "glb").content
+
+
+# Planes h = a*x + b*z + 50 on 9 x 7 samples (integer heights, exact in f32); the spacing
+# differs in x and z so that a normal computed in cell units (not world units) is wrong.
+PLANES = {"tilt": (3.0, -2.0), "facing_nw": (0.5, -0.5), "facing_se": (-0.5, 0.5), "level": (0.0, 0.0),
+          "facing_e": (-0.75, 0.0)}
+PLANE_DX, PLANE_DZ = 2.0, 0.5
+
+
+def plane_grid(name, a, b):
+    rows, cols = 9, 7
+    raw = []
+    for i in range(rows):
+        for j in range(cols):
+            x = (j - 0.5 * (cols - 1)) * PLANE_DX
+            z = (0.5 * (rows - 1) - i) * PLANE_DZ
+            raw.append(a * x + b * z + 50.0)
+    return tl.Grid(name=name.replace("_", "-"), rows=rows, cols=cols, raw=raw, raw_type="f32le", dx=PLANE_DX,
+                   dz=PLANE_DZ)
+
+
+@pytest.fixture(scope="module")
+def planes_api(tmp_path_factory):
+    root = tmp_path_factory.mktemp("planes")
+    grids = {}
+    for key, (a, b) in PLANES.items():
+        g = plane_grid(key, a, b)
+        assert all(v == tl.f32(v) for v in g.raw)
+        tl.write_terrain(root / key, g, {"triangulation": "alternating"})
+        grids[key] = g
+    server = tl.Server(["--no-access-log", *[g.manifest_path for g in grids.values()]])
+    a = Api(server)
+    yield a, grids
+    a.session.close()
+    server.cleanup()
+
+
+def test_vertex_normals_of_a_tilted_plane_are_its_normal_in_gltf_frame(planes_api):
+    """h = 3x - 2z + 50 in our frame (x east, z north); glTF's is (X, Y, Z) = (x, h, -z), where
+    the plane is Y = 3X + 2Z + 50, whose upward unit normal is (-3, 1, -2) / sqrt(14). Every
+    vertex normal (each an area-weighted mean of coplanar faces) must be exactly that, within
+    float32 rounding: a normal left in our frame has +2/sqrt(14) in z, one computed in cell
+    units (spacing 2 x 0.5) points elsewhere, a flipped one has y < 0."""
+    api, grids = planes_api
+    a, b = PLANES["tilt"]
+    n = (-a, 1.0, b)
+    length = math.sqrt(sum(c * c for c in n))
+    want = tuple(c / length for c in n)  # (-0.8018, 0.2673, -0.5345)
+    g = grids["tilt"]
+    _, pos, normals, tris, eps = read_glb(get_mesh(api, "tilt").content)
+    assert len(normals) == g.rows * g.cols
+    for v, nv in enumerate(normals):
+        assert all(abs(nv[k] - want[k]) <= 1e-6 for k in range(3)), (v, nv, want)
+    # The faces themselves are counter-clockwise from +y and their geometric normals agree.
+    for t in tris:
+        p0, p1, p2 = (pos[v] for v in t)
+        e1 = [p1[k] - p0[k] for k in range(3)]
+        e2 = [p2[k] - p0[k] for k in range(3)]
+        c = (e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0])
+        lc = math.sqrt(sum(x * x for x in c))
+        assert all(abs(c[k] / lc - want[k]) <= 1e-5 for k in range(3)), (t, c, want)
+    obj_pos, obj_normals, _ = read_obj(get_mesh(api, "tilt", "obj").text)
+    assert len(obj_normals) == len(obj_pos) == g.rows * g.cols
+    for v, nv in enumerate(obj_normals):
+        assert all(abs(nv[k] - want[k]) <= 1e-6 for k in range(3)), (v, nv, want)
+
+
+def expected_shade(a, b, azimuth=315.0, altitude=45.0):
+    """The gray value of a plane h = a*x + b*z (x east, z north) under the light of
+    preview_handlers.cc: direction (sin az cos alt, sin alt, cos az cos alt) in (x, y, z),
+    shade = max(0, n . light) with n the unit upward normal (-a, 1, -b) / |..|, 255 * shade rounded."""
+    az, alt = math.radians(azimuth), math.radians(altitude)
+    light = (math.sin(az) * math.cos(alt), math.sin(alt), math.cos(az) * math.cos(alt))
+    n = (-a, 1.0, -b)
+    shade = max(0.0, sum(n[k] * light[k] for k in range(3)) / math.sqrt(sum(c * c for c in n)))
+    return round(255 * shade)
+
+
+@pytest.mark.parametrize("name,azimuth,want", [
+    ("facing_nw", None, 251),  # toward the default north-west light: (0.25 + 0.7071 + 0.25) / 1.2247
+    ("facing_se", None, 43),   # away from it: (-0.25 + 0.7071 - 0.25) / 1.2247
+    ("level", None, 180),      # flat: sin(45 degrees)
+    ("facing_e", 90, 252),     # lit from the east, n = (0.75, 1, 0) / 1.25: (0.5303 + 0.7071) / 1.25
+    ("facing_e", 270, 36),     # the same plane lit from the west: (-0.5303 + 0.7071) / 1.25
+])
+def test_hillshade_pixels_of_planes(planes_api, name, azimuth, want):
+    """Every pixel of a plane's hillshade is the same gray, the value worked out above by hand
+    (and by expected_shade from the formula), within 1; opaque."""
+    api, grids = planes_api
+    a, b = PLANES[name]
+    assert abs(expected_shade(a, b, 315.0 if azimuth is None else azimuth) - want) <= 1
+    q = "width=16&height=12" + ("" if azimuth is None else f"&azimuth={azimuth}")
+    r = api.get(f"/v1/terrains/{grids[name].name}/hillshade.png?{q}")
+    assert r.status_code == 200, r.text[:300]
+    rows = png_rgba(r.content)
+    assert len(rows) == 12 and all(len(row) == 16 * 4 for row in rows)
+    off = [(y, x, tuple(row[4 * x:4 * x + 4])) for y, row in enumerate(rows) for x in range(16)
+           if not (row[4 * x] == row[4 * x + 1] == row[4 * x + 2] and abs(row[4 * x] - want) <= 1
+                   and row[4 * x + 3] == 255)]
+    assert not off, f"{len(off)} pixels (row, col, RGBA) are not gray {want} +-1, first: {off[:5]}"
+
+
+def test_hillshade_slope_toward_the_light_is_brighter(planes_api):
+    api, grids = planes_api
+    means = {}
+    for name in ("facing_nw", "level", "facing_se"):
+        rows = png_rgba(api.get(f"/v1/terrains/{grids[name].name}/hillshade.png?width=8&height=8").content)
+        means[name] = sum(row[k] for row in rows for k in range(0, len(row), 4)) / 64
+    assert means["facing_nw"] > means["level"] + 50 > means["facing_se"] + 100, means

@@ -7,6 +7,7 @@ import math
 import random
 import re
 import struct
+import time
 
 import pytest
 
@@ -180,6 +181,41 @@ def test_far_edges_and_corners_have_heights(api, terrains):
     assert r.status_code == 404 and r.json()["error"]["code"] == "out_of_bounds"
 
 
+@pytest.mark.parametrize("cells,inside", [(0.9e-9, True), (2e-9, False), (1e-8, False)])
+def test_boundary_tolerance_is_1e_9_cells(api, terrains, cells, inside):
+    """API.md 1: within 1e-9 of a cell outside the boundary counts as on it (surface.cc compares
+    cell coordinates with kBoundsEpsilonCells = 1e-9). rand's cells are 2.5 units wide, so 0.9e-9
+    cells is 2.25e-9 units: a tolerance of 1e-9 in world units would put it outside; 2e-9 cells
+    would pass a tolerance of 2.5e-9 cells (or 5e-9 units). Every edge and corner, each way out."""
+    g = terrains["rand"]
+    b = g.bounds()
+    ox, oz = cells * g.dx, cells * g.dz
+    z_mid, x_mid = 0.3 * g.dz, 0.3 * g.dx  # inside a cell, off every grid line
+    cases = {  # (x, z) just outside -> the point on the boundary it must answer as
+        (b["max_x"] + ox, z_mid): (b["max_x"], z_mid), (b["min_x"] - ox, z_mid): (b["min_x"], z_mid),
+        (x_mid, b["max_z"] + oz): (x_mid, b["max_z"]), (x_mid, b["min_z"] - oz): (x_mid, b["min_z"]),
+        (b["max_x"] + ox, b["min_z"] - oz): (b["max_x"], b["min_z"]),
+        (b["min_x"] - ox, b["max_z"] + oz): (b["min_x"], b["max_z"]),
+        (b["max_x"] + ox, b["max_z"] + oz): (b["max_x"], b["max_z"]),
+        (b["min_x"] - ox, b["min_z"] - oz): (b["min_x"], b["min_z"]),
+    }
+    for (x, z), (bx, bz) in cases.items():
+        r = api.get("/v1/terrains/rand/height", params={"x": repr(x), "z": repr(z)})
+        if inside:
+            want = g.height(bx, bz)
+            assert want is not None and g.height(x, z) == want
+            assert r.status_code == 200, (x, z, r.text)
+            assert r.json()["height"] == want, (x, z, r.json(), want)
+        else:
+            assert g.height(x, z) is None
+            assert r.status_code == 404, (x, z, r.text)
+            assert r.json()["error"]["code"] == "out_of_bounds", (x, z, r.text)
+    # Corner heights are the corner samples themselves.
+    if inside:
+        r = api.get("/v1/terrains/rand/height", params={"x": repr(b["max_x"] + ox), "z": repr(b["min_z"] - oz)})
+        assert r.json()["height"] == g.value(g.rows - 1, g.cols - 1)
+
+
 def test_tiles_answer_as_the_unsplit_heightmap(api, terrains):
     g = terrains["tiled"]
     step = g.tile_size - 1
@@ -341,6 +377,7 @@ def test_metrics_counters_rise(api, terrains):
     assert before['terrain_tile_bytes_resident{terrain="rand"}'] == 29 * 37 * 4
 
     n_ok, n_missing, n_batch, per_batch = 25, 3, 4, 500
+    started = time.monotonic()  # every request of the height route below is handled after this
     for i in range(n_ok):
         assert api.get("/v1/terrains/adtri/height", params={"x": i * 0.1, "z": 0}).status_code == 200
     for _ in range(n_missing):
@@ -348,6 +385,7 @@ def test_metrics_counters_rise(api, terrains):
     pts = tl.random_points(terrains["adtri"], per_batch, random.Random(3))
     for _ in range(n_batch):
         heights_binary(api, "adtri", pts)
+    elapsed = time.monotonic() - started  # ... and before this
     after, _ = read_metrics(api)
 
     def delta(key):
@@ -369,7 +407,12 @@ def test_metrics_counters_rise(api, terrains):
     count = after["terrain_http_request_duration_seconds_count{" + route + "}"]
     assert buckets[-1][1] == count
     assert count - before.get("terrain_http_request_duration_seconds_count{" + route + "}", 0) == n_ok + n_missing
-    assert after["terrain_http_request_duration_seconds_sum{" + route + "}"] >= 0
+    # The latency sum grew by the 28 requests' handling time: more than nothing (each takes
+    # microseconds), and no more than the wall time they were sent in (it is not, say, counted
+    # in milliseconds as seconds, or summed over every route).
+    key = "terrain_http_request_duration_seconds_sum{" + route + "}"
+    grew = after[key] - before.get(key, 0)
+    assert 0 < grew <= elapsed, (grew, elapsed)
 
 
 # ---------------------------------------------------------------- openapi

@@ -115,7 +115,7 @@ TEST(FuzzRegression, ProfileTooManySamplesOnAnEnormousPathIsAnErrorNotUB) {
   const auto out = Profile(s, r);
   ASSERT_FALSE(out.ok());
   EXPECT_EQ(out.status().code(), StatusCode::kResourceExhausted);
-  EXPECT_NE(out.status().message().find("the profile would have 47187928644718"), std::string::npos)
+  EXPECT_NE(out.status().message().find("the profile would have at least 47187928644718"), std::string::npos)
       << out.status().message();
 }
 
