@@ -1,6 +1,7 @@
 """terrain-client against a real terrain-server: every command, errors, chunking, bench."""
 from __future__ import annotations
 
+import contextlib
 import json
 import random
 import socket
@@ -24,10 +25,14 @@ def one_line_error(r, *needles):
     return lines[0]
 
 
-def free_port():
+@contextlib.contextmanager
+def unlistened_port():
+    """A loopback port bound by a socket that never listens, held for the block: a connect to it
+    is refused (ECONNREFUSED) every time, and no other process can take the port meanwhile (a
+    port found free, closed and used later could be listened on by then)."""
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
+        yield s.getsockname()[1]
 
 
 def height_of(server, terrain, **q):
@@ -68,9 +73,12 @@ def test_usage_errors():
 # ---- bad server URL ----
 
 def test_no_server_listening():
-    url = f"http://127.0.0.1:{free_port()}"
-    for args in (["info"], ["height", "0", "0"], ["terrains"], ["bench", "--duration", "1"]):
-        one_line_error(run("--server", url, *DEMO, *args), "cannot connect to " + url)
+    with unlistened_port() as port:
+        with pytest.raises(ConnectionRefusedError):  # what "no server" means here, checked
+            socket.create_connection(("127.0.0.1", port), timeout=5).close()
+        url = f"http://127.0.0.1:{port}"
+        for args in (["info"], ["height", "0", "0"], ["terrains"], ["bench", "--duration", "1"]):
+            one_line_error(run("--server", url, *DEMO, *args), "cannot connect to " + url)
 
 
 def test_malformed_server_url():

@@ -81,6 +81,11 @@ class Grid:
     tile_cols: int = 1
     manifest_path: str = ""
     holes: set = field(default_factory=set)  # (tile_row, tile_col) left out of "files"
+    # The manifest's "rows_run": "south" (file row 0 is the north edge) or "north" (file row 0
+    # is the south edge). raw, holes and every (row, col) here stay north-first either way;
+    # write_terrain flips the file, and only the alternating triangulation's parity depends on
+    # it (a cell's row + col is counted in the manifest's own row direction).
+    rows_run: str = "south"
 
     # -- geometry, as the seed computes it
     @property
@@ -189,8 +194,18 @@ class Grid:
         f = self.face(x, z)
         return None if f is None else self._triangle(*f)
 
+    def manifest_cell_row(self, row: int) -> int:
+        """The row number the manifest gives the cell whose north edge is (north-first) sample row
+        `row`: with rows running north, file row 0 is the south edge, so the cell between
+        north-first rows `row` and `row + 1` lies between file rows rows-2-row and rows-1-row."""
+        if self.rows_run == "north":
+            return (self.rows - 2) - row
+        assert self.rows_run == "south", self.rows_run
+        return row
+
     def _uses_bc(self, row, col):
-        return self.triangulation == "bc" or (self.triangulation == "alternating" and (row + col) % 2 == 0)
+        return self.triangulation == "bc" or (
+            self.triangulation == "alternating" and (self.manifest_cell_row(row) + col) % 2 == 0)
 
     def _triangle(self, row, col, s, t, bc, upper):
         """The seed's step 4 on one triangle of cell (row, col); None if it is a hole."""
@@ -230,20 +245,30 @@ def _pack(raw_type: str, values) -> bytes:
 
 
 def write_terrain(folder: Path, grid: Grid, extra: dict | None = None) -> Path:
-    """Writes grid as RAW file(s) plus terrain.json into folder; returns the manifest path."""
+    """Writes grid as RAW file(s) plus terrain.json into folder; returns the manifest path.
+
+    With grid.rows_run == "north" the files hold the rows south first (each tile's rows and the
+    manifest's tile rows both reversed): the world the server loads is still grid's."""
     folder.mkdir(parents=True, exist_ok=True)
+    north = grid.rows_run == "north"
+    assert grid.rows_run in ("south", "north"), grid.rows_run
+    # The samples in file order: row k of `stored` is the manifest's row k.
+    if north:
+        stored = [v for i in reversed(range(grid.rows)) for v in grid.raw[i * grid.cols:(i + 1) * grid.cols]]
+    else:
+        stored = grid.raw
     manifest = {
         "name": grid.name,
         "cell_spacing": grid.dx if grid.dx == grid.dz else [grid.dx, grid.dz],
         "origin": "center",
-        "rows_run": "south",
+        "rows_run": grid.rows_run,
         "triangulation": grid.triangulation,
         "height": {"scale": grid.scale, "offset": grid.offset, "normalize": grid.normalize,
                    "nodata": grid.nodata},
         "raw": {"type": grid.raw_type},
     }
     if grid.tile_size == 0:
-        (folder / "height.raw").write_bytes(_pack(grid.raw_type, grid.raw))
+        (folder / "height.raw").write_bytes(_pack(grid.raw_type, stored))
         manifest["file"] = "height.raw"
         if grid.rows != grid.cols:
             manifest["raw"].update(width=grid.cols, height=grid.rows)
@@ -252,12 +277,12 @@ def write_terrain(folder: Path, grid: Grid, extra: dict | None = None) -> Path:
         assert grid.rows == grid.tile_rows * step + 1 and grid.cols == grid.tile_cols * step + 1
         (folder / "tiles").mkdir(exist_ok=True)
         files = []
-        for tr in range(grid.tile_rows):
+        for tr in range(grid.tile_rows):  # the manifest's tile row (from the south if north)
             for tc in range(grid.tile_cols):
-                vals = [grid.raw[(tr * step + i) * grid.cols + tc * step + j] for i in range(n) for j in range(n)]
+                vals = [stored[(tr * step + i) * grid.cols + tc * step + j] for i in range(n) for j in range(n)]
                 rel = f"tiles/r{tr}_c{tc}.raw"
                 (folder / rel).write_bytes(_pack(grid.raw_type, vals))
-                if (tr, tc) not in grid.holes:
+                if ((grid.tile_rows - 1 - tr) if north else tr, tc) not in grid.holes:
                     files.append({"row": tr, "col": tc, "file": rel})
         tiles = {"size": n, "rows": grid.tile_rows, "cols": grid.tile_cols}
         if grid.holes:
@@ -465,6 +490,29 @@ class Server:
             pass
 
 
+def metric_value(server, name: str) -> float:
+    """One unlabelled sample (a line "NAME VALUE") of the server's /metrics, read on a new
+    connection: a gauge of requests in progress counts this request itself."""
+    text = requests.get(server.url + "/metrics", timeout=(5, 10), headers={"Connection": "close"}).text
+    for line in text.splitlines():
+        if line.startswith(name + " "):
+            return float(line.split()[-1])
+    raise AssertionError(f"no metric {name} in /metrics")
+
+
+def wait_for_metric(server, name: str, ok, within: float = 20.0, every: float = 0.02) -> float:
+    """Polls metric `name` until ok(value) holds; returns that value, or fails after `within`
+    seconds with the last value seen. A state to poll for, instead of a sleep that assumes it."""
+    deadline = time.monotonic() + within
+    while True:
+        value = metric_value(server, name)
+        if ok(value):
+            return value
+        if time.monotonic() > deadline:
+            raise AssertionError(f"{name} is still {value} after {within} s")
+        time.sleep(every)
+
+
 def run_cli(args, timeout=30.0, cwd=None):
     """Runs terrain-server to completion (for flag and manifest errors)."""
     return subprocess.run([server_binary(), *map(str, args)], capture_output=True, text=True, timeout=timeout,
@@ -482,7 +530,7 @@ def _cell_of(grid: Grid, x: float, z: float):
 
 
 def cell_uses_bc(grid: Grid, row: int, col: int) -> bool:
-    return grid.triangulation == "bc" or (grid.triangulation == "alternating" and (row + col) % 2 == 0)
+    return grid._uses_bc(row, col)
 
 
 def vertex(grid: Grid, i: int, j: int):

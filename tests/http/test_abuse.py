@@ -66,23 +66,49 @@ def requests_in_progress_settles_at(server, want, within=5.0):
     return got
 
 
+def closed_count(metrics_text, reason):
+    """terrain_connections_closed_total{reason=...} in a /metrics answer."""
+    prefix = f'terrain_connections_closed_total{{reason="{reason}"}} '
+    return int(next(line[len(prefix):] for line in metrics_text.splitlines() if line.startswith(prefix)))
+
+
+def wait_accepted(server, n, base, within=20.0):
+    """Polls until the server has accepted `n` connections opened by the caller since `base`
+    (terrain_connections_accepted_total read before opening them, that read included). Every
+    poll is a new connection the counter also counts, so the polls are subtracted."""
+    name = "terrain_connections_accepted_total"
+    deadline, polls = time.monotonic() + within, 0
+    while True:
+        polls += 1
+        got = int(tl.metric_value(server, name)) - base - polls
+        if got >= n:
+            return got
+        assert time.monotonic() < deadline, f"only {got} of {n} connections accepted after {within} s"
+        time.sleep(0.02)
+
+
 def test_slowloris_headers_are_cut_and_others_served(fresh_server, terrains):
-    # 2 workers, 4 slowloris clients: without a header deadline the workers
-    # would be theirs for as long as they keep trickling.
-    server = fresh_server("--threads", "2", "--read-timeout-s", "1", "--no-access-log",
+    # 2 workers, 4 slowloris clients trickling for up to trickle_s: without a header deadline
+    # the workers would be theirs that long. The deadline (--read-timeout-s 2) frees a worker
+    # 2 s after it took a slowloris, so the queued ones get theirs and are cut 2 s later.
+    trickle_s = 90.0
+    server = fresh_server("--threads", "2", "--read-timeout-s", "2", "--no-access-log",
                           terrains["rand"].manifest_path)
+    base = int(tl.metric_value(server, "terrain_connections_accepted_total"))
     socks = [socket.create_connection((server.host, server.port), timeout=5) for _ in range(4)]
+    # All four accepted (in the waiting room: silent so far, no worker yet) before any sends.
+    wait_accepted(server, 4, base)
     stop = threading.Event()
-    cut_at = {}
+    first_bytes = [threading.Event() for _ in socks]
 
     def trickle(k, s):
         s.sendall(b"GET /healthz HTTP/1.1\r\nHost: x\r\nX-Slow: ")
+        first_bytes[k].set()
         start = time.monotonic()
-        while not stop.is_set() and time.monotonic() - start < 20:
+        while not stop.is_set() and time.monotonic() - start < trickle_s:
             try:
-                s.send(b"a")  # one byte every 0.25 s: each read is well inside the 1 s timeout
+                s.send(b"a")  # one byte every 0.25 s: each read is well inside the 2 s timeout
             except OSError:
-                cut_at[k] = time.monotonic() - start
                 return
             time.sleep(0.25)
 
@@ -90,35 +116,49 @@ def test_slowloris_headers_are_cut_and_others_served(fresh_server, terrains):
     for t in threads:
         t.start()
     try:
-        time.sleep(0.3)  # every slowloris client holds a worker by now
-        # Others are served: at worst after the 1 s header deadline frees a worker.
-        latencies = [healthz_ok(server) for _ in range(5)]
-        assert max(latencies) < 3.0, latencies
-        # Every slowloris connection is closed by the server, about 1 s after its first byte.
+        assert all(e.wait(20) for e in first_bytes)
+        # Their first bytes are in the server's sockets before this connection is opened, so the
+        # waiting room hands the four to the workers first (FIFO): this request is served only
+        # once the header deadline has cut three of them (two on the workers, then one of the
+        # two queued before it). Without the deadline it would wait for the whole trickle.
+        metrics = requests.get(server.url + "/metrics", headers={"Connection": "close"},
+                               timeout=(5, trickle_s / 2)).text
+        assert closed_count(metrics, "slow_headers") >= 3, metrics[-1500:]
+        assert closed_count(metrics, "silent") == 0, metrics[-1500:]
+        # Others are served.
+        for _ in range(5):
+            healthz_ok(server, timeout=trickle_s / 4)
+        # Every slowloris connection is closed by the server, 2 s after it got a worker.
         for s in socks:
-            assert closed_by_server(s, 5.0), "a slowloris connection is still open"
+            assert closed_by_server(s, trickle_s / 4), "a slowloris connection is still open"
     finally:
         stop.set()
         for t in threads:
             t.join(timeout=10)
         for s in socks:
             s.close()
-    assert healthz_ok(server) < 1.0
+    metrics = requests.get(server.url + "/metrics", timeout=10).text
+    assert closed_count(metrics, "slow_headers") == 4, metrics[-1500:]
+    healthz_ok(server, timeout=10.0)
 
 
 def test_slow_body_is_cut_and_others_served(fresh_server, terrains):
-    # Complete headers, then the body a byte every 0.25 s: far below 16 KiB/s.
-    server = fresh_server("--threads", "1", "--read-timeout-s", "1", "--no-access-log",
+    # Complete headers, then the body a byte every 0.25 s: far below 16 KiB/s. Each byte comes
+    # well inside the 2 s read timeout, so only the body rate (after the 2 s grace) can cut it;
+    # the trickle would go on for 60 s.
+    server = fresh_server("--threads", "1", "--read-timeout-s", "2", "--no-access-log",
                           terrains["rand"].manifest_path)
     slow = socket.create_connection((server.host, server.port), timeout=5)
     try:
         slow.sendall(f"POST /v1/terrains/rand/heights HTTP/1.1\r\nHost: {server.hostport}\r\n"
                      "Content-Type: application/json\r\nContent-Length: 1000\r\n\r\n".encode())
         start = time.monotonic()
-        # Stops early once the only worker is serving others again.
-        cut = trickle(slow, 6, lambda: time.monotonic() - start > 1.0 and healthz_ok(server, timeout=4.0) < 3.0)
+        cut = trickle(slow, 60)
         assert cut or closed_by_server(slow, 3.0), "the slow body's connection is still open"
-        assert time.monotonic() - start < 6
+        took = time.monotonic() - start
+        assert took < 30, f"cut only after {took:.1f} s of a 60 s trickle"
+        # The only worker serves others again.
+        healthz_ok(server, timeout=10.0)
         metrics = requests.get(server.url + "/metrics", timeout=5).text
         assert 'terrain_connections_closed_total{reason="slow_body"} 1' in metrics
     finally:
@@ -126,22 +166,28 @@ def test_slow_body_is_cut_and_others_served(fresh_server, terrains):
 
 
 def test_silent_connections_hold_no_worker_and_are_closed(fresh_server, terrains):
-    server = fresh_server("--threads", "2", "--read-timeout-s", "2", "--no-access-log",
+    # If the silent connections held the 2 workers, the first request below would wait for
+    # the read timeout (6 s) to free one: the 20 requests must take less than half of that.
+    read_timeout = 6.0
+    server = fresh_server("--threads", "2", "--read-timeout-s", int(read_timeout), "--no-access-log",
                           terrains["rand"].manifest_path)
+    base = int(tl.metric_value(server, "terrain_connections_accepted_total"))
     silent = [socket.create_connection((server.host, server.port), timeout=5) for _ in range(150)]
     try:
-        time.sleep(0.2)
-        # 150 silent connections, 2 workers: the workers are still free.
+        # All 150 accepted (each would be a worker's, were it not for the waiting room).
+        wait_accepted(server, 150, base)
         start = time.monotonic()
         with requests.Session() as s:
             for _ in range(20):
-                r = s.get(server.url + "/v1/terrains/rand/height", params={"x": 1, "z": 1}, timeout=(2, 2))
+                r = s.get(server.url + "/v1/terrains/rand/height", params={"x": 1, "z": 1},
+                          timeout=(read_timeout, read_timeout))
                 assert r.status_code == 200
-        assert time.monotonic() - start < 1.5, "silent connections delayed other clients"
-        # The server closes them after the read timeout (2 s).
+        took = time.monotonic() - start
+        assert took < read_timeout / 2, f"silent connections delayed other clients ({took:.1f} s)"
+        # The server closes them after the read timeout.
         t0 = time.monotonic()
-        assert all(closed_by_server(s, 6.0) for s in silent), "a silent connection is still open"
-        assert time.monotonic() - t0 < 6.0
+        assert all(closed_by_server(s, 5 * read_timeout) for s in silent), "a silent connection is still open"
+        assert time.monotonic() - t0 < 5 * read_timeout
         metrics = requests.get(server.url + "/metrics", timeout=5).text
         assert "terrain_connections_closed_total{reason=\"silent\"} 150" in metrics, metrics[-1500:]
     finally:
@@ -175,18 +221,26 @@ def test_client_that_stops_reading_is_dropped(fresh_server, terrains):
 
 
 def test_stop_does_not_wait_for_idle_keep_alive_clients(fresh_server, terrains):
-    # The keep-alive wait is 5 s; stopping closes idle connections at once.
+    # The keep-alive wait is 5 s (http_server.h keep_alive_timeout_s, no flag); stopping closes
+    # idle connections at once. A stop that waited for them would take what is left of those
+    # 5 s after the last answer: the stop must take less than half of that.
+    keep_alive_s = 5.0
     server = fresh_server("--no-access-log", terrains["rand"].manifest_path)
     sessions = [requests.Session() for _ in range(3)]
     try:
         for s in sessions:
-            assert s.get(server.url + "/healthz", timeout=(2, 2)).status_code == 200
-        time.sleep(0.2)
+            assert s.get(server.url + "/healthz", timeout=(5, 5)).status_code == 200
+        last_answer = time.monotonic()
+        # Every answer written (the gauge counts only the /metrics request reading it): the
+        # three connections are idle keep-alive ones now, not requests in flight.
+        assert requests_in_progress_settles_at(server, 1) == 1
         start = time.monotonic()
         server.send_signal(signal.SIGTERM)
         assert server.wait(timeout=10) == 0
         took = time.monotonic() - start
-        assert took < 2.0, f"stop took {took:.1f}s with idle keep-alive clients"
+        left = keep_alive_s - (start - last_answer)
+        assert left > 2.0, f"the keep-alive connections were idle {start - last_answer:.1f} s before the stop"
+        assert took < left / 2, f"stop took {took:.1f}s with idle keep-alive clients ({left:.1f} s of keep-alive left)"
     finally:
         for s in sessions:
             s.close()

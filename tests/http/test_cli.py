@@ -167,24 +167,51 @@ def test_signal_lets_requests_in_flight_finish(fresh_server, terrains, sig):
     # A: on the wire, half its body sent when the signal comes.
     a = socket.create_connection((server.host, server.port), timeout=10)
     a.sendall(big_request_head("/v1/terrains/rand/heights", len(body), server.hostport) + body[: len(body) // 2])
-    # B: a whole second request by another client, sent from a thread.
+    # B: a second request by another client (requests, from a thread), its headers and the first
+    # part of its body sent before the signal and the rest held back until after it.
     b_result = {}
+    b_body = body[: 16 * 300_000]
+    release_b = threading.Event()
+
+    class HeldBody:
+        """A body of known length (so Content-Length, not chunked) whose second half waits."""
+
+        def __init__(self):
+            self.at = 0
+
+        def __len__(self):
+            return len(b_body) - self.at
+
+        def read(self, n=-1):
+            if self.at >= len(b_body) // 2:
+                assert release_b.wait(60), "B's body was never released"
+            end = len(b_body) if n is None or n < 0 else self.at + n
+            if self.at < len(b_body) // 2:
+                end = min(end, len(b_body) // 2)
+            chunk = b_body[self.at:end]
+            self.at += len(chunk)
+            return chunk
 
     def send_b():
         try:
-            r = requests.post(server.url + "/v1/terrains/rand/heights", data=body[: 16 * 300_000],
+            r = requests.post(server.url + "/v1/terrains/rand/heights", data=HeldBody(),
                               headers={"Content-Type": "application/octet-stream", "Connection": "close"},
-                              timeout=(5, 30))
+                              timeout=(5, 60))
             b_result["r"] = r
         except Exception as e:  # noqa: BLE001
             b_result["e"] = e
 
     tb = threading.Thread(target=send_b)
     tb.start()
-    time.sleep(0.3)
-    server.send_signal(sig)
-    time.sleep(0.3)
-    assert server.proc.poll() is None, "exited with a request in flight"
+    try:
+        # Both in flight (headers parsed, bodies under way) before the signal: the gauge counts
+        # A, B and the /metrics request reading it.
+        tl.wait_for_metric(server, "terrain_requests_in_progress", lambda v: v >= 3, within=30)
+        server.send_signal(sig)
+        time.sleep(0.3)
+        assert server.proc.poll() is None, "exited with a request in flight"
+    finally:
+        release_b.set()
     a.sendall(body[len(body) // 2:])
     head, answer = read_http_response(a, time.monotonic() + 30)
     a.close()

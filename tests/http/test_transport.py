@@ -55,7 +55,10 @@ def test_keep_alive_session_is_fast(api, terrains):
 def test_keep_alive_session_reconnects_only_after_idle(main_server, monkeypatch):
     """The fixtures' KeepAliveSession reuses a busy connection and replaces an idle one, so a
     session-wide fixture never sends on a connection the server is closing for idleness."""
-    monkeypatch.setattr(tl, "MAX_IDLE_REUSE_S", 0.3)
+    # 1 s: far more than two back-to-back requests take on a loaded machine, and the 1.5 s
+    # sleep is well past it yet well inside the server's own 5 s keep-alive (so the new
+    # connection below is the session's doing, not the server closing the old one).
+    monkeypatch.setattr(tl, "MAX_IDLE_REUSE_S", 1.0)
 
     def accepted(session):
         text = session.get(main_server.url + "/metrics", timeout=(5, 10)).text
@@ -65,7 +68,7 @@ def test_keep_alive_session_reconnects_only_after_idle(main_server, monkeypatch)
     with tl.KeepAliveSession() as s:
         first = accepted(s)
         assert accepted(s) == first  # reused
-        time.sleep(0.5)
+        time.sleep(1.5)
         assert accepted(s) == first + 1  # idle past the limit: a new connection
 
 
@@ -111,7 +114,10 @@ def test_concurrent_clients(api, terrains):
 
 
 def test_stalled_client_is_dropped_and_others_served(fresh_server, terrains):
-    server = fresh_server("--read-timeout-s", "1", "--no-access-log", terrains["rand"].manifest_path)
+    # A read timeout long next to 20 quick requests: were they held up by the stalled client,
+    # they would take about that long; it is dropped after it, not long before.
+    read_timeout = 4.0
+    server = fresh_server("--read-timeout-s", int(read_timeout), "--no-access-log", terrains["rand"].manifest_path)
     stalled = socket.create_connection((server.host, server.port), timeout=10)
     try:
         stalled.sendall(b"GET /v1/terrains/rand/hei")  # half a request line, then nothing
@@ -119,11 +125,13 @@ def test_stalled_client_is_dropped_and_others_served(fresh_server, terrains):
         # Other clients are served meanwhile, promptly.
         with requests.Session() as s:
             for _ in range(20):
-                r = s.get(server.url + "/v1/terrains/rand/height", params={"x": 0, "z": 0}, timeout=(2, 2))
+                r = s.get(server.url + "/v1/terrains/rand/height", params={"x": 0, "z": 0},
+                          timeout=(read_timeout, read_timeout))
                 assert r.status_code == 200
-        assert time.monotonic() - start < 1.0 + 2.0
-        # The server closes the stalled connection after about the read timeout.
-        stalled.settimeout(6)
+        served = time.monotonic() - start
+        assert served < read_timeout / 2, f"others were served only after {served:.1f} s"
+        # The server closes the stalled connection after the read timeout.
+        stalled.settimeout(5 * read_timeout)
         data = b""
         try:
             while True:
@@ -134,8 +142,8 @@ def test_stalled_client_is_dropped_and_others_served(fresh_server, terrains):
         except ConnectionResetError:
             pass
         waited = time.monotonic() - start
-        assert waited < 5, f"stalled connection still open after {waited:.1f}s"
-        assert waited >= 0.5, f"dropped after {waited:.2f}s, before --read-timeout-s 1"
+        assert waited < 5 * read_timeout, f"stalled connection still open after {waited:.1f}s"
+        assert waited >= read_timeout / 2, f"dropped after {waited:.2f}s, before --read-timeout-s {read_timeout:g}"
         # Whatever it sent before closing (if anything) is an HTTP answer, not a 200.
         assert data == b"" or (data.startswith(b"HTTP/1.1 4") and b'"error"' in data), data[:200]
         # The server is still fine.
