@@ -3,6 +3,9 @@
 //   small: 257 x 257 u16 samples in one tile (132 KiB, cache-resident; small_u8:
 //          the same grid as 8-bit samples), and
 //   large: 8193 x 8193 u16 samples as 32 x 32 tiles of 257 (~129 MiB),
+//   many_tiles: 513 x 513 u16 samples as 8 x 8 small tiles of 65 (a tile
+//          switch every few random points: the lazy hit path's cost, moved
+//          here from cache_core_test's former HitPathCost),
 // each also as a lazy (--cache-mb) surface with every tile resident,
 // with random points (uniform over the terrain) and coherent points (a random
 // walk with steps of at most half a cell). Each thread queries its own batch
@@ -118,6 +121,15 @@ const Surface& LargeWorld() {
   return s;
 }
 
+const Surface& ManyTilesWorld() {
+  static const Surface s = BuildWorld(8, 65);
+  return s;
+}
+const Surface& ManyTilesWorldLazy() {
+  static const Surface s = BuildWorld(8, 65, false, /*lazy=*/true);
+  return s;
+}
+
 const Surface& SmallWorldLazy() {
   static const Surface s = BuildWorld(1, 257, false, /*lazy=*/true);
   return s;
@@ -197,6 +209,13 @@ BENCHMARK_CAPTURE(BM_Heights, lazy_large_walk, &LargeWorldLazy, Pattern::kWalk)-
 BENCHMARK_CAPTURE(BM_HeightsScalar, lazy_small_random, &SmallWorldLazy, Pattern::kRandom)->UseRealTime();
 BENCHMARK_CAPTURE(BM_HeightsScalar, lazy_large_random, &LargeWorldLazy, Pattern::kRandom)->UseRealTime();
 BENCHMARK_CAPTURE(BM_HeightsScalar, lazy_large_walk, &LargeWorldLazy, Pattern::kWalk)->UseRealTime();
+// The lazy hit path: eager vs lazy-but-resident over many small tiles, batch
+// and single calls.
+BENCHMARK_CAPTURE(BM_Heights, many_tiles_random, &ManyTilesWorld, Pattern::kRandom)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Heights, lazy_many_tiles_random, &ManyTilesWorldLazy, Pattern::kRandom)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Height, many_tiles_random, &ManyTilesWorld, Pattern::kRandom)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Height, lazy_many_tiles_random, &ManyTilesWorldLazy, Pattern::kRandom)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Height, lazy_large_random, &LargeWorldLazy, Pattern::kRandom)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Height, small_random, &SmallWorld, Pattern::kRandom)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Height, small_walk, &SmallWorld, Pattern::kWalk)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Height, large_random, &LargeWorld, Pattern::kRandom)->UseRealTime();

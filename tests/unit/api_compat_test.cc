@@ -20,13 +20,13 @@ using nlohmann::json;
 
 // A geographic 3 x 3 terrain: lon -84.0 .. -83.9, lat 36.1 .. 36.0 (0.05 degree cells),
 // heights value * 1 (i16): row 0 (lat 36.1): 100 110 120; row 1: 130 140 150; row 2: 160 170 180.
-std::shared_ptr<const Terrain> GeoTerrain(const std::string& name, int16_t base) {
+std::shared_ptr<const Terrain> GeoTerrain(const std::string& name, std::vector<int16_t> samples,
+                                          Triangulation triangulation = Triangulation::kBC) {
   SurfaceSpec spec;
   spec.frame = {-84.0, 36.1, 0.05, 0.05};
   spec.layout = {1, 1, 3, 3};
   spec.encoding.normalize = false;
-  std::vector<int16_t> samples;
-  for (int i = 0; i < 9; ++i) samples.push_back(int16_t(base + 10 * i));
+  spec.triangulation = triangulation;
   std::vector<std::optional<Tile>> tiles;
   tiles.emplace_back(Tile::FromVector(SampleType::kI16, 3, 3, samples, name));
   auto surface = Surface::Create(spec, std::move(tiles));
@@ -38,9 +38,27 @@ std::shared_ptr<const Terrain> GeoTerrain(const std::string& name, int16_t base)
       Terrain{name, name + "/terrain.json", std::move(surface).value(), geo, std::move(frame).value()});
 }
 
+// The exact plane above: sample i is base + 10 * i.
+std::shared_ptr<const Terrain> GeoTerrain(const std::string& name, int16_t base) {
+  std::vector<int16_t> samples;
+  for (int i = 0; i < 9; ++i) samples.push_back(int16_t(base + 10 * i));
+  return GeoTerrain(name, std::move(samples));
+}
+
+// Not a plane: the "first" plane with only the centre sample raised from 140
+// to 200, which is the D corner of cell (0, 0) (A = 100, B = 110, C = 130,
+// D = 200). On a plane every interpolation agrees; here triangle, bilinear and
+// nearest all differ inside that cell, and so do the bc and ad triangulations.
+std::vector<int16_t> BumpSamples() { return {100, 110, 120, 130, 200, 150, 160, 170, 180}; }
+
 class CompatTest : public ::testing::Test {
  protected:
-  CompatTest() : service_({GeoTerrain("first", 100), GeoTerrain("second", 500)}, ServiceConfig{}) {}
+  // "bump" and "bump_ad" come after the planes, so the first-covering-terrain
+  // rule (Open-Elevation) still picks "first".
+  CompatTest()
+      : service_({GeoTerrain("first", 100), GeoTerrain("second", 500), GeoTerrain("bump", BumpSamples()),
+                  GeoTerrain("bump_ad", BumpSamples(), Triangulation::kAD)},
+                 ServiceConfig{}) {}
 
   ApiResponse Get(const std::string& path, QueryParams query) {
     query_ = std::move(query);
@@ -94,6 +112,8 @@ TEST_F(CompatTest, OpenTopoDataAnswersInItsOwnShape) {
 }
 
 TEST_F(CompatTest, InterpolationChoosesTheMethod) {
+  // On this plane bilinear and triangle agree everywhere; the bump test below
+  // is the one that tells the methods apart.
   // (36.0875, -83.9875) is s = t = 0.25 in cell (0, 0): nearest is A = 100;
   // bilinear 0.5625*100 + 0.1875*110 + 0.1875*130 + 0.0625*140 = 110.
   auto r = Get("/v1/first", {{"locations", "36.0875,-83.9875"}, {"interpolation", "nearest"}});
@@ -103,6 +123,64 @@ TEST_F(CompatTest, InterpolationChoosesTheMethod) {
   r = Get("/v1/first", {{"locations", "36.0875,-83.9875"}, {"interpolation", "cubic"}});
   EXPECT_EQ(r.status, 400);
   EXPECT_EQ(json::parse(r.body)["status"], "INVALID_REQUEST");
+}
+
+// The methods on the non-planar "bump" cell (0, 0): A = 100 (north-west),
+// B = 110 (north-east), C = 130 (south-west), D = 200 (south-east). In the
+// geographic frame x = lon, z = lat, so s = (lon + 84) / 0.05 and
+// t = (36.1 - lat) / 0.05. Worked by hand (API.md 2, interpolation.h):
+//   P = (36.06875, -83.9625): s = 0.75, t = 0.625 (s + t > 1, s >= t)
+//     triangle, bc (DCB): D + (1-s)(C-D) + (1-t)(B-D) = 200 - 17.5 - 33.75 = 148.75
+//     triangle, ad (ABD): A + s(B-A) + t(D-B) = 100 + 7.5 + 56.25 = 163.75
+//     bilinear: .09375*100 + .28125*110 + .15625*130 + .46875*200 = 154.375
+//     nearest (s, t > 0.5): D = 200
+//   Q = (36.0875, -83.9875): s = t = 0.25 (s + t <= 1, s >= t)
+//     triangle, bc (ABC): A + s(B-A) + t(C-A) = 100 + 2.5 + 7.5 = 110
+//     triangle, ad (ABD): A + s(B-A) + t(D-B) = 100 + 2.5 + 22.5 = 125
+//     bilinear: .5625*100 + .1875*110 + .1875*130 + .0625*200 = 113.75
+//     nearest: A = 100
+// (The plane through A, B, C would give 126.25 at P: the bump is seen.)
+TEST_F(CompatTest, InterpolationMethodsDifferOffThePlaneAndTheDefaultIsTheManifestsTriangles) {
+  struct Case {
+    const char* terrain;
+    const char* point;
+    const char* method;  // "" = the route's default
+    double expected;
+  };
+  const Case cases[] = {
+      {"bump", "36.06875,-83.9625", "", 148.75},
+      {"bump", "36.06875,-83.9625", "triangle", 148.75},
+      {"bump", "36.06875,-83.9625", "bilinear", 154.375},
+      {"bump", "36.06875,-83.9625", "nearest", 200.0},
+      {"bump_ad", "36.06875,-83.9625", "", 163.75},
+      {"bump_ad", "36.06875,-83.9625", "triangle", 163.75},
+      {"bump_ad", "36.06875,-83.9625", "bilinear", 154.375},
+      {"bump_ad", "36.06875,-83.9625", "nearest", 200.0},
+      {"bump", "36.0875,-83.9875", "", 110.0},
+      {"bump", "36.0875,-83.9875", "bilinear", 113.75},
+      {"bump", "36.0875,-83.9875", "nearest", 100.0},
+      {"bump_ad", "36.0875,-83.9875", "", 125.0},
+      {"bump_ad", "36.0875,-83.9875", "bilinear", 113.75},
+      {"bump_ad", "36.0875,-83.9875", "nearest", 100.0},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(std::string(c.terrain) + " at " + c.point + " method '" + c.method + "'");
+    QueryParams q{{"locations", c.point}};
+    if (*c.method) q.emplace("interpolation", c.method);
+    const auto r = Get(std::string("/v1/") + c.terrain, q);
+    ASSERT_EQ(r.status, 200) << r.body;
+    const json j = json::parse(r.body);
+    ASSERT_TRUE(j["results"][0]["elevation"].is_number()) << r.body;
+    // Coordinates in decimal degrees are off the exact (s, t) by ~1e-13 cells.
+    EXPECT_NEAR(j["results"][0]["elevation"].get<double>(), c.expected, 1e-9) << r.body;
+    // POST takes the same field and gives the same answer.
+    std::string body = std::string(R"({"locations": ")") + c.point + "\"";
+    if (*c.method) body += std::string(R"(, "interpolation": ")") + c.method + "\"";
+    body += "}";
+    const auto p = Post(std::string("/v1/") + c.terrain, body);
+    ASSERT_EQ(p.status, 200) << p.body;
+    EXPECT_NEAR(json::parse(p.body)["results"][0]["elevation"].get<double>(), c.expected, 1e-9) << p.body;
+  }
 }
 
 TEST_F(CompatTest, OpenTopoDataErrorsAreInvalidRequest) {

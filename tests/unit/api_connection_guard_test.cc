@@ -1,5 +1,13 @@
 // ConnectionGuard over socket pairs: the "server" end is admitted with a serve
 // function that reads like an HTTP worker would; the test plays the client.
+//
+// Timing: these tests also run under ThreadSanitizer (scripts/sanitize.sh)
+// on loaded two-core machines, where a thread may be late by hundreds of
+// milliseconds. So the limits are around a second, every "not before" and
+// "soon after" bound keeps several hundred milliseconds (at least 3x what a
+// quiet machine needs) from the behaviour it separates, and a wait for
+// something that must happen (kWait) costs time only when the test fails.
+// The watchdog's own resolution is its 100 ms tick.
 #include "api/connection_guard.h"
 
 #include <sys/socket.h>
@@ -48,20 +56,27 @@ std::string ReadHeaders(int fd) {
 
 // True once `fd` reads end-of-file (or an error) within `limit`.
 bool ClosedWithin(int fd, std::chrono::milliseconds limit) {
-  timeval tv{0, int(std::chrono::duration_cast<std::chrono::microseconds>(limit).count())};
-  if (limit >= 1s) tv = {long(limit / 1s), 0};
+  timeval tv{};
+  tv.tv_sec = long(limit / 1s);
+  tv.tv_usec = long(std::chrono::duration_cast<std::chrono::microseconds>(limit % 1s).count());
   setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
   char c;
   const ssize_t n = recv(fd, &c, 1, 0);
   return n == 0 || (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK);
 }
 
+constexpr std::chrono::milliseconds kFirstByte = 1500ms;
+constexpr std::chrono::milliseconds kHeaders = 1000ms;
+constexpr std::chrono::milliseconds kKeepAlive = 500ms;
+// For what must happen soon: only a failing test waits this long.
+constexpr std::chrono::milliseconds kWait = 10s;
+
 ConnectionGuard::Limits Short(int workers) {
   ConnectionGuard::Limits l;
   l.workers = workers;
-  l.first_byte = 400ms;
-  l.headers = 400ms;
-  l.keep_alive = 300ms;
+  l.first_byte = kFirstByte;
+  l.headers = kHeaders;
+  l.keep_alive = kKeepAlive;
   return l;
 }
 
@@ -79,7 +94,7 @@ TEST(ConnectionGuard, ServesAConnectionOnceItSendsAndNotBefore) {
   EXPECT_FALSE(started) << "a worker was given to a connection that sent nothing";
   ASSERT_EQ(send(p.client, "GET /\n\n", 7, 0), 7);
   auto f = served.get_future();
-  ASSERT_EQ(f.wait_for(2s), std::future_status::ready);
+  ASSERT_EQ(f.wait_for(kWait), std::future_status::ready);
   EXPECT_EQ(f.get(), "GET /\n\n");
   EXPECT_EQ(guard.counts().closed_silent.load(), 0u);
 }
@@ -103,12 +118,16 @@ TEST(ConnectionGuard, SilentConnectionsHoldNoWorkerAndAreClosed) {
   });
   const auto start = Clock::now();
   ASSERT_EQ(send(live.client, "x\n\n", 3, 0), 3);
-  ASSERT_EQ(served.get_future().wait_for(2s), std::future_status::ready);
-  EXPECT_LT(Clock::now() - start, 300ms);
-  // The silent ones are closed after first_byte (400 ms), not before.
-  for (auto& p : silent) EXPECT_TRUE(ClosedWithin(p.client, 2s));
+  ASSERT_EQ(served.get_future().wait_for(kWait), std::future_status::ready);
+  // At once (milliseconds), not after the silent ones ahead of it are closed
+  // at first_byte and free the worker.
+  EXPECT_LT(Clock::now() - start, kFirstByte - 600ms);
+  // The silent ones are closed after first_byte, not before (they were
+  // admitted just before `start`), and soon after it.
+  for (auto& p : silent) EXPECT_TRUE(ClosedWithin(p.client, kFirstByte + 3s));
   const auto waited = Clock::now() - start;
-  EXPECT_GE(waited, 350ms);
+  EXPECT_GE(waited, kFirstByte - 200ms);
+  EXPECT_LT(waited, kFirstByte + 3s);
   EXPECT_EQ(guard.counts().closed_silent.load(), 8u);
   EXPECT_EQ(guard.counts().admitted.load(), 9u);
 }
@@ -125,25 +144,35 @@ TEST(ConnectionGuard, SlowHeadersAreCutAtTheDeadline) {
   const auto start = Clock::now();
   auto f = got.get_future();
   int sent = 0;
-  while (f.wait_for(50ms) != std::future_status::ready && Clock::now() - start < 3s) {
+  while (f.wait_for(50ms) != std::future_status::ready && Clock::now() - start < kHeaders + 4s) {
     if (send(p.client, "a", 1, MSG_NOSIGNAL) == 1) ++sent;
   }
   ASSERT_EQ(f.wait_for(0s), std::future_status::ready) << "slow headers were never cut";
+  // The deadline runs from the first byte, sent after `start`: the cut
+  // cannot come sooner than `headers`; it comes within a tick or so after.
   const auto waited = Clock::now() - start;
-  EXPECT_GE(waited, 350ms);
-  EXPECT_LT(waited, 1500ms);
+  EXPECT_GE(waited, kHeaders - 50ms);
+  EXPECT_LT(waited, kHeaders + 1500ms);
   EXPECT_GT(sent, 3);
   EXPECT_EQ(guard.counts().closed_slow_headers.load(), 1u);
 }
 
 TEST(ConnectionGuard, HandledRequestIsNotCutAndIdleAllowanceFollowsTheAnswer) {
-  ConnectionGuard guard(Short(1));
+  // The idle allowance after an answer is keep_alive + headers = 1500 ms,
+  // counted from the answer. The client idles 900 ms: 400 ms longer than
+  // keep_alive alone and 600 ms short of the allowance; the handler's 1500
+  // ms plus the idle are far past an allowance counted from the request.
+  ConnectionGuard::Limits limits = Short(1);
+  limits.headers = 1000ms;
+  limits.keep_alive = 500ms;
+  constexpr auto kIdle = 900ms;
+  ConnectionGuard guard(limits);
   Pair p;
   std::promise<std::string> second;
   guard.Admit(p.server, [&, fd = p.server] {
     ReadHeaders(fd);
     ConnectionGuard::OnRequestHeaders();
-    std::this_thread::sleep_for(700ms);  // a long handler: past the headers deadline
+    std::this_thread::sleep_for(limits.headers + 500ms);  // a long handler: past the headers deadline
     send(fd, "ok", 2, MSG_NOSIGNAL);
     ConnectionGuard::OnResponseWritten();
     second.set_value(ReadHeaders(fd));  // keep-alive: the next request
@@ -152,11 +181,11 @@ TEST(ConnectionGuard, HandledRequestIsNotCutAndIdleAllowanceFollowsTheAnswer) {
   ASSERT_EQ(send(p.client, "1\n\n", 3, 0), 3);
   char answer[2];
   ASSERT_EQ(recv(p.client, answer, 2, MSG_WAITALL), 2) << "the handled request was cut";
-  // Idle for 500 ms (< keep_alive + headers = 700 ms), then the next request.
-  std::this_thread::sleep_for(500ms);
-  ASSERT_EQ(send(p.client, "2\n\n", 3, 0), 3);
+  // Idle (< keep_alive + headers, > keep_alive), then the next request.
+  std::this_thread::sleep_for(kIdle);
+  ASSERT_EQ(send(p.client, "2\n\n", 3, MSG_NOSIGNAL), 3) << "the idle connection was closed";
   auto f = second.get_future();
-  ASSERT_EQ(f.wait_for(2s), std::future_status::ready);
+  ASSERT_EQ(f.wait_for(kWait), std::future_status::ready);
   EXPECT_EQ(f.get(), "2\n\n");
   EXPECT_EQ(guard.counts().closed_slow_headers.load(), 0u);
 }
@@ -193,20 +222,20 @@ TEST(ConnectionGuard, RequestsInProgressCountsToTheAnswerOrTheConnectionsEnd) {
   });
   EXPECT_EQ(in_progress(), 0);
   ASSERT_EQ(send(answered.client, "1\n\n", 3, 0), 3);
-  ASSERT_EQ(answered_headers.get_future().wait_for(2s), std::future_status::ready);
+  ASSERT_EQ(answered_headers.get_future().wait_for(kWait), std::future_status::ready);
   EXPECT_EQ(in_progress(), 1);
   ASSERT_EQ(send(abandoned.client, "1\n\n", 3, 0), 3);
-  ASSERT_EQ(abandoned_headers.get_future().wait_for(2s), std::future_status::ready);
+  ASSERT_EQ(abandoned_headers.get_future().wait_for(kWait), std::future_status::ready);
   EXPECT_EQ(in_progress(), 2);
 
   answer_now.set_value();
-  ASSERT_EQ(answered_done.get_future().wait_for(2s), std::future_status::ready);
+  ASSERT_EQ(answered_done.get_future().wait_for(kWait), std::future_status::ready);
   EXPECT_EQ(in_progress(), 1) << "an answered request still counted";
 
   abandon_now.set_value();
-  ASSERT_EQ(abandoned_done.get_future().wait_for(2s), std::future_status::ready);
+  ASSERT_EQ(abandoned_done.get_future().wait_for(kWait), std::future_status::ready);
   // Finish() runs on the worker right after `serve` returns.
-  const auto deadline = Clock::now() + 2s;
+  const auto deadline = Clock::now() + kWait;
   while (in_progress() != 0 && Clock::now() < deadline) std::this_thread::sleep_for(5ms);
   EXPECT_EQ(in_progress(), 0) << "a request whose connection ended without an answer still counted";
 }
@@ -240,17 +269,17 @@ TEST(ConnectionGuard, ShutdownClosesWaitingAndIdleAndFinishesInFlight) {
   });
   ASSERT_EQ(send(idle.client, "i\n\n", 3, 0), 3);
   ASSERT_EQ(send(busy.client, "b\n\n", 3, 0), 3);
-  ASSERT_EQ(idle_ready.get_future().wait_for(2s), std::future_status::ready);
-  ASSERT_EQ(busy_started.get_future().wait_for(2s), std::future_status::ready);
+  ASSERT_EQ(idle_ready.get_future().wait_for(kWait), std::future_status::ready);
+  ASSERT_EQ(busy_started.get_future().wait_for(kWait), std::future_status::ready);
 
   const auto start = Clock::now();
   guard->Shutdown();
-  EXPECT_LT(Clock::now() - start, 2s) << "Shutdown waited for a timeout";
+  EXPECT_LT(Clock::now() - start, 10s) << "Shutdown waited for a timeout (60 s)";
   EXPECT_TRUE(busy_finished) << "Shutdown returned before the request in flight finished";
   char answer[4];
   EXPECT_EQ(recv(busy.client, answer, 4, MSG_WAITALL), 4);
-  EXPECT_TRUE(ClosedWithin(waiting.client, 1s));
-  EXPECT_TRUE(ClosedWithin(idle.client, 1s));
+  EXPECT_TRUE(ClosedWithin(waiting.client, 5s));
+  EXPECT_TRUE(ClosedWithin(idle.client, 5s));
   EXPECT_EQ(guard->counts().closed_at_stop.load(), 2u);
   guard->Shutdown();  // a second call is harmless
 }
@@ -271,7 +300,7 @@ TEST(ConnectionGuard, ShutdownFromTwoThreadsAtOnceWaitsForTheRequestInFlight) {
     close(fd);
   });
   ASSERT_EQ(send(busy.client, "b\n\n", 3, 0), 3);
-  ASSERT_EQ(started.get_future().wait_for(2s), std::future_status::ready);
+  ASSERT_EQ(started.get_future().wait_for(kWait), std::future_status::ready);
   std::atomic<int> returned_before_finished{0};
   auto stop = [&] {
     guard->Shutdown();
@@ -290,7 +319,7 @@ TEST(ConnectionGuard, TimeQueuedForABusyWorkerIsNotTheClients) {
   guard.Admit(busy.server, [fd = busy.server] {
     ReadHeaders(fd);
     ConnectionGuard::OnRequestHeaders();
-    std::this_thread::sleep_for(700ms);  // the only worker, past the 400 ms headers deadline
+    std::this_thread::sleep_for(kHeaders + 600ms);  // the only worker, well past the headers deadline
     send(fd, "1", 1, MSG_NOSIGNAL);
     close(fd);
   });
@@ -302,9 +331,18 @@ TEST(ConnectionGuard, TimeQueuedForABusyWorkerIsNotTheClients) {
   });
   ASSERT_EQ(send(busy.client, "b\n\n", 3, 0), 3);
   std::this_thread::sleep_for(50ms);
-  ASSERT_EQ(send(queued.client, "q\n\n", 3, 0), 3);  // complete at once, then queued ~650 ms
+  // All but the last byte at once, then queued ~1550 ms (past `headers`);
+  // the last byte 300 ms after the worker is free, well within `headers` of
+  // that. Had the queued time counted, the connection would be cut on the
+  // watchdog's first tick after the worker took it, before that byte.
+  ASSERT_EQ(send(queued.client, "q\n", 2, 0), 2);
+  char first = 0;
+  ASSERT_EQ(recv(busy.client, &first, 1, MSG_WAITALL), 1);  // the busy worker's answer: it is free
+  EXPECT_EQ(first, '1');
+  std::this_thread::sleep_for(300ms);
+  ASSERT_EQ(send(queued.client, "\n", 1, MSG_NOSIGNAL), 1) << "the queued connection was closed";
   auto f = got.get_future();
-  ASSERT_EQ(f.wait_for(3s), std::future_status::ready);
+  ASSERT_EQ(f.wait_for(kWait), std::future_status::ready);
   EXPECT_EQ(f.get(), "q\n\n");
   char c = 0;
   EXPECT_EQ(recv(queued.client, &c, 1, MSG_WAITALL), 1);
@@ -350,7 +388,7 @@ void AdmitSlowAndFast(ConnectionGuard& guard, Pair& slow, Pair& fast, std::promi
 
 TEST(ConnectionGuard, SlowBodyIsCutFastBodyIsNot) {
   ConnectionGuard::Limits limits = Short(2);
-  limits.min_body_rate = 1000;  // bytes/s, after the 400 ms grace
+  limits.min_body_rate = 1000;  // bytes/s, after the grace of `headers`
   ConnectionGuard guard(limits);
   Pair slow, fast;
   std::promise<bool> slow_done, fast_done;
@@ -370,15 +408,16 @@ TEST(ConnectionGuard, SlowBodyIsCutFastBodyIsNot) {
   ASSERT_EQ(send(slow.client, "s\n\n", 3, 0), 3);
   const auto start = Clock::now();
   auto f = slow_done.get_future();
-  while (f.wait_for(50ms) != std::future_status::ready && Clock::now() - start < 3s) {
+  while (f.wait_for(50ms) != std::future_status::ready && Clock::now() - start < kHeaders + 4s) {
     send(slow.client, "b", 1, MSG_NOSIGNAL);  // 20 bytes/s
   }
   ASSERT_EQ(f.wait_for(0s), std::future_status::ready) << "the slow body was never cut";
   EXPECT_FALSE(f.get());
-  EXPECT_LT(Clock::now() - start, 1500ms);
+  // Its deadline: grace + received / rate, about headers + 25 ms here.
+  EXPECT_LT(Clock::now() - start, kHeaders + 1500ms);
   fast_sender.join();
   auto g = fast_done.get_future();
-  ASSERT_EQ(g.wait_for(3s), std::future_status::ready);
+  ASSERT_EQ(g.wait_for(kWait), std::future_status::ready);
   EXPECT_TRUE(g.get()) << "a fast body was cut";
   EXPECT_EQ(guard.counts().closed_slow_body.load(), 1u);
   EXPECT_EQ(guard.counts().closed_slow_headers.load(), 0u);
@@ -415,11 +454,13 @@ size_t ReadAnswer(int fd, size_t length, size_t step, std::chrono::milliseconds 
 TEST(ConnectionGuard, SlowReaderOfTheAnswerIsCutFastReaderIsNot) {
   // The write timeout bounds one stall only: a client taking 4 KB every
   // 20 ms never stalls a write that long, yet would hold the worker for
-  // minutes. 2 MiB at 1 MiB/s after the 400 ms grace: 2.4 s allowed.
+  // minutes. 1 MiB at 1 MiB/s after the grace of `headers`: 2 s allowed; the
+  // slow reader (~200 KB/s) would need 5 s for it all.
   ConnectionGuard::Limits limits = Short(2);
   limits.min_answer_rate = 1 << 20;
   ConnectionGuard guard(limits);
-  constexpr size_t kAnswer = 2 << 20;
+  constexpr size_t kAnswer = 1 << 20;
+  const auto allowed = kHeaders + 1s;
   Pair slow, fast;
   for (int fd : {slow.server, fast.server, slow.client, fast.client}) {
     const int small = 16 * 1024;  // so the socket buffers cannot take the answer at once
@@ -433,17 +474,17 @@ TEST(ConnectionGuard, SlowReaderOfTheAnswerIsCutFastReaderIsNot) {
   ASSERT_EQ(send(slow.client, "s\n\n", 3, 0), 3);
   const auto start = Clock::now();
   auto fast_read = std::async(std::launch::async, [&] { return ReadAnswer(fast.client, kAnswer, 65536, 0ms); });
-  const size_t slow_got = ReadAnswer(slow.client, kAnswer, 4096, 20ms);  // ~200 KB/s: 10 s for it all
+  const size_t slow_got = ReadAnswer(slow.client, kAnswer, 4096, 20ms);  // ~200 KB/s: 5 s for it all
   const auto slow_took = Clock::now() - start;
   auto f = slow_done.get_future();
-  ASSERT_EQ(f.wait_for(3s), std::future_status::ready);
+  ASSERT_EQ(f.wait_for(kWait), std::future_status::ready);
   EXPECT_FALSE(f.get()) << "the slow reader's answer was written whole";
   EXPECT_LT(slow_got, kAnswer);
-  EXPECT_GT(slow_took, 2s);   // not before its allowance
-  EXPECT_LT(slow_took, 5s);   // and soon after it
+  EXPECT_GT(slow_took, allowed - 400ms);  // not before its allowance
+  EXPECT_LT(slow_took, allowed + 2500ms);  // and soon after it (then the socket buffers drain)
   EXPECT_EQ(fast_read.get(), kAnswer) << "a fast reader was cut";
   auto g = fast_done.get_future();
-  ASSERT_EQ(g.wait_for(3s), std::future_status::ready);
+  ASSERT_EQ(g.wait_for(kWait), std::future_status::ready);
   EXPECT_TRUE(g.get());
   EXPECT_EQ(guard.counts().closed_slow_answer.load(), 1u);
   EXPECT_EQ(guard.counts().closed_slow_headers.load(), 0u);
@@ -453,7 +494,7 @@ TEST(ConnectionGuard, ShutdownStillCutsASlowBody) {
   // Requests in flight finish at a stop, but within their deadlines: a body
   // trickling in must not hold Shutdown back for as long as the client likes.
   ConnectionGuard::Limits limits = Short(2);
-  limits.min_body_rate = 1000;  // bytes/s, after the 400 ms grace
+  limits.min_body_rate = 1000;  // bytes/s, after the grace of `headers`
   auto guard = std::make_unique<ConnectionGuard>(limits);
   Pair slow;
   std::promise<void> body_started;
@@ -465,11 +506,13 @@ TEST(ConnectionGuard, ShutdownStillCutsASlowBody) {
     close(fd);
   });
   ASSERT_EQ(send(slow.client, "s\n\n", 3, 0), 3);
-  ASSERT_EQ(body_started.get_future().wait_for(2s), std::future_status::ready);
+  ASSERT_EQ(body_started.get_future().wait_for(kWait), std::future_status::ready);
   std::atomic<bool> stop_sending{false};
-  std::thread trickle([&] {  // for 5 s at most, so a failing guard fails this test rather than hangs it
+  // For 7 s at most (past the bound below), so a failing guard fails this
+  // test rather than hangs it.
+  std::thread trickle([&] {
     const auto begin = Clock::now();
-    while (!stop_sending && Clock::now() - begin < 5s && send(slow.client, "b", 1, MSG_NOSIGNAL) == 1) {
+    while (!stop_sending && Clock::now() - begin < kHeaders + 6s && send(slow.client, "b", 1, MSG_NOSIGNAL) == 1) {
       std::this_thread::sleep_for(50ms);
     }
     ::shutdown(slow.client, SHUT_WR);
@@ -479,7 +522,8 @@ TEST(ConnectionGuard, ShutdownStillCutsASlowBody) {
   const auto took = Clock::now() - start;
   stop_sending = true;
   trickle.join();
-  EXPECT_LT(took, 3s) << "Shutdown waited on a body arriving at 20 bytes/s";
+  // The body's deadline is about headers + 25 ms from its start.
+  EXPECT_LT(took, kHeaders + 2500ms) << "Shutdown waited on a body arriving at 20 bytes/s";
   EXPECT_EQ(guard->counts().closed_slow_body.load(), 1u);
 }
 
@@ -487,7 +531,7 @@ TEST(ConnectionGuard, UnknownSocketIsServedUnguarded) {
   ConnectionGuard guard(Short(1));
   std::promise<void> ran;
   guard.Admit(-1, [&] { ran.set_value(); });
-  EXPECT_EQ(ran.get_future().wait_for(2s), std::future_status::ready);
+  EXPECT_EQ(ran.get_future().wait_for(kWait), std::future_status::ready);
   EXPECT_EQ(guard.counts().admitted.load(), 0u);
 }
 

@@ -3,7 +3,8 @@
 // eager surface bit for bit with resident bytes inside budget + one tile;
 // concurrent first requests load a tile once; a failing tile answers
 // kUnavailable and recovers; evicted memory outlives the readers that may
-// hold it. Also prints (does not assert) the hit-path cost.
+// hold it. (The hit-path cost is a benchmark: bench/surface_bench.cc,
+// many_tiles_random and lazy_many_tiles_random.)
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -426,37 +427,6 @@ TEST(CacheCoreTest, SeamMismatchOnLoadIsRefused) {
   ASSERT_TRUE(scope.failed());
   EXPECT_NE(scope.first().message().find("west.png and east.png disagree"), std::string::npos)
       << scope.first().message();
-}
-
-TEST(CacheCoreTest, HitPathCost) {
-  // Not asserted: eager vs lazy-but-resident Heights over the same points.
-  World w = MakeWorld(8, 65, 64, 23);
-  std::mt19937_64 rng(5);
-  std::vector<Point2> pts(1 << 20);
-  for (auto& p : pts) p = RandomPoint(w.eager, rng);
-  std::vector<double> out(pts.size());
-  w.lazy.Heights(pts, out);  // warm: every tile resident
-  auto time = [&](const Surface& s) {
-    double best = 1e300;
-    for (int rep = 0; rep < 5; ++rep) {
-      const auto t0 = std::chrono::steady_clock::now();
-      s.Heights(pts, out);
-      best = std::min(best, std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count());
-    }
-    return best / double(pts.size());
-  };
-  const double eager = time(w.eager), lazy = time(w.lazy);
-  auto time_single = [&](const Surface& s) {
-    const auto t0 = std::chrono::steady_clock::now();
-    double sink = 0;
-    for (size_t i = 0; i < 200'000; ++i) sink += s.Height(pts[i].x, pts[i].z).height;
-    volatile double keep = sink;
-    (void)keep;
-    return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / 200'000.0;
-  };
-  const double eager1 = time_single(w.eager), lazy1 = time_single(w.lazy);
-  std::printf("[ timing   ] Heights random points: eager %.2f ns/point, lazy resident %.2f ns/point\n", eager, lazy);
-  std::printf("[ timing   ] Height single calls:   eager %.2f ns/call,  lazy resident %.2f ns/call\n", eager1, lazy1);
 }
 
 }  // namespace

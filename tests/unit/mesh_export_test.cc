@@ -1,10 +1,13 @@
 // Mesh export (core/mesh_export.h) and its GLB/OBJ writers: the exported
 // triangles are exactly the surface Height() answers on (every triangulation,
-// tiles, rows running north), counter-clockwise from +y, with unit normals;
+// tiles, rows running north), counter-clockwise from +y, with unit normals
+// that are exact on a tilted plane and the area-weighted face mean elsewhere;
 // holes drop the triangles that touch them; coarse steps keep the extent;
 // bboxes round outwards; the GLB container is well formed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <nlohmann/json.hpp>
@@ -103,6 +106,105 @@ TEST(MeshExport, TrianglesAreTheSurfaceForEveryTriangulation) {
         ASSERT_EQ(q.status, QueryStatus::kOk);
         EXPECT_NEAR(MeshHeight(m, x, z), q.height, 1e-9 * (1 + std::fabs(q.height))) << x << ", " << z;
       }
+    }
+  }
+}
+
+// The exported frame (mesh_export.h): glTF's, X = x (east), Y = y (up),
+// Z = -z (south), where (x, z) is the service's local frame with +z north.
+// A plane h = a*x + b*z is, in that frame, Y = a*X - b*Z, whose upward unit
+// normal is (-dY/dX, 1, -dY/dZ) / |.| = (-a, 1, b) / sqrt(a^2 + 1 + b^2).
+// (In the service frame the same normal is (-a, 1, -b): a mesh that forgot to
+// negate z would have the sign of the last component wrong.)
+TEST(MeshExport, NormalsOfATiltedPlaneAreItsExactNormalInTheGltfFrame) {
+  constexpr double a = 0.5, b = -0.75;  // dh/dx, dh/dz
+  const double len = std::sqrt(a * a + 1 + b * b);
+  const double want[3] = {-a / len, 1 / len, b / len};
+  for (Triangulation tri : {Triangulation::kBC, Triangulation::kAD, Triangulation::kAlternating}) {
+    SCOPED_TRACE(TriangulationName(tri));
+    SurfaceSpec spec;
+    spec.layout = Layout(2, 2, 5, 5);  // 9 x 9 samples
+    spec.frame = {10.0, 20.0, 2.5, 1.5};
+    spec.encoding.normalize = false;
+    spec.triangulation = tri;
+    RawGrid grid{9, 9, std::vector<double>(81)};
+    for (int64_t i = 0; i < 9; ++i) {
+      for (int64_t j = 0; j < 9; ++j) {
+        const double x = spec.frame.origin_x + double(j) * spec.frame.spacing_x;
+        const double z = spec.frame.origin_z - double(i) * spec.frame.spacing_z;
+        grid.at(i, j) = a * x + b * z;  // 1.25 j + 1.125 i - 10: exact in float
+      }
+    }
+    Result<Surface> s = Surface::Create(spec, CutIntoTiles(grid, SampleType::kF32, spec.layout));
+    ASSERT_TRUE(s.ok()) << s.status().message();
+    for (int64_t step : {1, 3}) {
+      SCOPED_TRACE("step " + std::to_string(step));
+      const ExportedMesh m = BuildMesh(*s, {0, 0, 8, 8}, step);
+      ASSERT_GT(m.indices.size(), 0u);
+      for (size_t v = 0; v < m.normals.size() / 3; ++v) {
+        for (int k = 0; k < 3; ++k) {
+          EXPECT_NEAR(m.normals[3 * v + k], want[k], 1e-6) << "vertex " << v << " component " << k;
+        }
+      }
+    }
+  }
+}
+
+// On random terrain every vertex normal is the area-weighted mean of the
+// faces around it (mesh_export.h), recomputed here from the exported float
+// positions and the index list alone: each triangle's cross product
+// (b - a) x (c - a) (length twice its area, up for a CCW triangle) summed
+// over the triangles that use the vertex, normalised. The float positions
+// round the geometry a little, so "equal" is within 0.05 degrees.
+TEST(MeshExport, VertexNormalsAreTheMeanOfTheirFacesFromTheExportedGeometry) {
+  std::mt19937_64 rng(17);
+  for (Triangulation tri : {Triangulation::kBC, Triangulation::kAD, Triangulation::kAlternating}) {
+    for (bool north : {false, true}) {
+      SCOPED_TRACE(std::string(TriangulationName(tri)) + (north ? " rows north" : ""));
+      const Surface s = MakeSurface(tri, north, rng, 2, 7);
+      const ExportedMesh m = BuildMesh(s, {0, 0, s.rows() - 1, s.cols() - 1}, 1);
+      const size_t n = m.positions.size() / 3;
+      std::vector<std::array<double, 3>> sum(n, {0, 0, 0});
+      std::vector<int> faces(n, 0);
+      auto p = [&](uint32_t v, int k) { return double(m.positions[3 * v + k]); };
+      for (size_t t = 0; t < m.indices.size(); t += 3) {
+        const uint32_t ia = m.indices[t], ib = m.indices[t + 1], ic = m.indices[t + 2];
+        const double e1[3] = {p(ib, 0) - p(ia, 0), p(ib, 1) - p(ia, 1), p(ib, 2) - p(ia, 2)};
+        const double e2[3] = {p(ic, 0) - p(ia, 0), p(ic, 1) - p(ia, 1), p(ic, 2) - p(ia, 2)};
+        const std::array<double, 3> c = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+                                         e1[0] * e2[1] - e1[1] * e2[0]};
+        for (uint32_t v : {ia, ib, ic}) {
+          for (int k = 0; k < 3; ++k) sum[v][k] += c[k];
+          ++faces[v];
+        }
+      }
+      int interior = 0;
+      for (int64_t i = 0; i < m.grid_rows; ++i) {
+        for (int64_t j = 0; j < m.grid_cols; ++j) {
+          const size_t v = size_t(i * m.grid_cols + j);
+          ASSERT_GT(faces[v], 0) << "vertex " << v;
+          const bool inner = i > 0 && j > 0 && i + 1 < m.grid_rows && j + 1 < m.grid_cols;
+          if (inner) {
+            // Six triangles around an interior vertex of a full mesh; with
+            // alternating diagonals four or eight (all four cells' diagonals
+            // meet at it, or none does).
+            if (tri == Triangulation::kAlternating) {
+              EXPECT_TRUE(faces[v] == 4 || faces[v] == 8) << faces[v];
+            } else {
+              EXPECT_EQ(faces[v], 6);
+            }
+            ++interior;
+          }
+          const double l = std::hypot(sum[v][0], sum[v][1], sum[v][2]);
+          double dot = 0;
+          for (int k = 0; k < 3; ++k) dot += sum[v][k] / l * double(m.normals[3 * v + k]);
+          const double angle_deg = std::acos(std::min(1.0, dot)) * 180.0 / M_PI;
+          EXPECT_LT(angle_deg, 0.05) << "vertex (" << i << ", " << j << "): exported normal ("
+                                     << m.normals[3 * v] << ", " << m.normals[3 * v + 1] << ", "
+                                     << m.normals[3 * v + 2] << ")";
+        }
+      }
+      EXPECT_EQ(interior, int((m.grid_rows - 2) * (m.grid_cols - 2)));
     }
   }
 }

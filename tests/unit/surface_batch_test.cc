@@ -7,11 +7,14 @@
 #include <atomic>
 #include <bit>
 #include <cmath>
+#include <algorithm>
 #include <random>
+#include <span>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "core/heights_avx2.h"
 #include "core/surface.h"
 #include "unit/random_terrain.h"
 
@@ -76,11 +79,43 @@ TEST(SurfaceBatch, HeightsEqualsHeightPointByPointBitForBit) {
   }
 }
 
-TEST(SurfaceBatch, EmptyBatchIsANoOp) {
+// Heights writes out[0 .. points.size()) and nothing else: an empty batch
+// (a caller's last, empty chunk of a larger buffer) leaves the buffer as it
+// was, and a short batch that is not a whole number of the vector kernel's
+// four-point lane groups writes no element past its end. Both kernels.
+TEST(SurfaceBatch, EmptyAndShortBatchesWriteOnlyTheirOwnOutputs) {
   const BatchWorld w = MakeBatchWorld(SampleType::kU16, true, Triangulation::kBC, 1);
-  std::vector<double> out;
-  w.surface.Heights({}, out);
-  SUCCEED();
+  constexpr double kSentinel = -12345.5;
+  const std::span<const Point2> all(w.points);
+  for (bool vector_kernel : {true, false}) {
+    SCOPED_TRACE(vector_kernel ? "vector kernel" : "scalar kernel");
+    detail::SetVectorBatchKernel(vector_kernel);
+    // Empty spans over real memory: nothing may be read or written through them.
+    std::vector<double> buffer(16, kSentinel);
+    w.surface.Heights(all.first(0), std::span<double>(buffer).first(0));
+    w.surface.Heights(all.subspan(7, 0), std::span<double>(buffer).subspan(3, 0));
+    for (size_t i = 0; i < buffer.size(); ++i) EXPECT_EQ(buffer[i], kSentinel) << "element " << i;
+    std::vector<double> empty;
+    w.surface.Heights({}, empty);  // null spans: must not be touched either
+    // Short batches of 1, 5 and 9 points (all interior, so the vector
+    // kernel takes them), each into the front of a sentinel-filled buffer.
+    std::vector<Point2> interior;
+    for (const Point2& p : w.points) {
+      const HeightQuery q = w.surface.Height(p.x, p.z);
+      if (q.status == QueryStatus::kOk) interior.push_back(p);
+      if (interior.size() == 9) break;
+    }
+    ASSERT_EQ(interior.size(), 9u);
+    for (size_t n : {size_t{1}, size_t{5}, size_t{9}}) {
+      std::fill(buffer.begin(), buffer.end(), kSentinel);
+      w.surface.Heights(std::span<const Point2>(interior).first(n), std::span<double>(buffer).first(n));
+      for (size_t i = 0; i < n; ++i) {
+        EXPECT_TRUE(SameAnswer(buffer[i], w.surface.Height(interior[i].x, interior[i].z).height)) << n << ": " << i;
+      }
+      for (size_t i = n; i < buffer.size(); ++i) EXPECT_EQ(buffer[i], kSentinel) << n << ": element " << i;
+    }
+  }
+  detail::SetVectorBatchKernel(true);
 }
 
 TEST(SurfaceBatch, ConcurrentQueriesOnOneSurfaceAgreeWithASingleThread) {

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -208,6 +209,66 @@ TEST(SurfaceHand, PointsWithinEpsilonOfASampleGiveTheSampleExactly) {
   const HeightQuery near = s.Height(x0 + 1e-6 * dx, z0);
   EXPECT_NE(near.height, double(float(heights[0])));
   EXPECT_NEAR(near.height, double(float(heights[0])), 1e-3);
+}
+
+// The closed boundary's tolerance is Surface::kBoundsEpsilonCells = 1e-9,
+// in cells (LocateIn compares c = (x - origin_x) / spacing_x and the same d
+// against [-eps, max + eps]), not in world units: the cases below are run on
+// spacings of 1e-3 and 1e3, where a world-unit tolerance would move the
+// boundary by a factor of 1e3 either way. On the hand map (corners by the
+// cases above) a point 0.9e-9 cells outside an edge or a corner is clamped
+// onto it and answers the edge's height; 2e-9 and 1e-8 cells outside are out
+// of bounds, through Height, SurfaceAt and the batch Heights alike.
+TEST(SurfaceHand, BoundaryToleranceIsOneBillionthOfACell) {
+  struct EdgeCase {
+    const char* what;
+    double c, d;    // the boundary point, in cells (c east, d south)
+    double dc, dd;  // outward direction, in cells
+    double height;  // at the boundary point, by hand (bc)
+  };
+  const EdgeCase edges[] = {
+      {"west edge, d = .5: cell(0,0) s=0 t=.5, ABC: 1 + .5*(3-1) = 2", 0, 0.5, -1, 0, 2.0},
+      {"east edge, d = .5: cell(0,1) s=1 t=.5, DCB: 6.5", 2, 0.5, 1, 0, 6.5},
+      {"north edge, c = .5: cell(0,0) s=.5 t=0, ABC: 1 + .5*(2-1) = 1.5", 0.5, 0, 0, -1, 1.5},
+      {"south edge, c = .5: cell(1,0) s=.5 t=1, DCB: 3", 0.5, 2, 0, 1, 3.0},
+      {"north-west corner", 0, 0, -1, -1, 1.0},
+      {"north-east corner", 2, 0, 1, -1, 4.0},
+      {"south-west corner", 0, 2, -1, 1, 0.0},
+      {"south-east corner", 2, 2, 1, 1, 8.0},
+  };
+  for (double spacing : {1e-3, 1e3}) {
+    const Surface s = MakeHand(Triangulation::kBC, spacing, spacing);
+    const GridFrame f = s.spec().frame;
+    for (const EdgeCase& e : edges) {
+      for (double off : {0.9e-9, 2e-9, 1e-8}) {
+        SCOPED_TRACE(std::string(e.what) + ", spacing " + std::to_string(spacing) + ", " + std::to_string(off * 1e9) +
+                     "e-9 cells outside");
+        const double x = f.origin_x + (e.c + e.dc * off) * spacing;
+        const double z = f.origin_z - (e.d + e.dd * off) * spacing;
+        const bool inside = off < 1e-9;
+        const HeightQuery q = s.Height(x, z);
+        const SurfaceQuery sq = s.SurfaceAt(x, z);
+        double batch = 0;
+        const Point2 pt{x, z};
+        s.Heights(std::span<const Point2>(&pt, 1), std::span<double>(&batch, 1));
+        if (inside) {
+          EXPECT_EQ(q.status, QueryStatus::kOk);
+          if (q.status != QueryStatus::kOk) continue;
+          EXPECT_NEAR(q.height, e.height, 1e-9);
+          EXPECT_EQ(q.height, s.Height(f.origin_x + e.c * spacing, f.origin_z - e.d * spacing).height);
+          EXPECT_EQ(sq.status, QueryStatus::kOk);
+          EXPECT_EQ(sq.height, q.height);
+          EXPECT_EQ(batch, q.height);
+        } else {
+          EXPECT_EQ(q.status, QueryStatus::kOutOfBounds);
+          EXPECT_TRUE(std::isnan(q.height));
+          EXPECT_EQ(sq.status, QueryStatus::kOutOfBounds);
+          EXPECT_TRUE(std::isnan(batch));
+          EXPECT_EQ(s.Locate(x, z).status, QueryStatus::kOutOfBounds);
+        }
+      }
+    }
+  }
 }
 
 TEST(SurfaceHand, NormalsAndSlopesMatchTheFaceGradientWorkedByHand) {
