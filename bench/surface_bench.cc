@@ -48,7 +48,6 @@ class LendingProvider final : public terrain::TileProvider {
  public:
   explicit LendingProvider(std::vector<std::optional<terrain::Tile>> tiles) : tiles_(std::move(tiles)) {}
   terrain::Result<terrain::Tile> Load(size_t i) const override { return *tiles_[i]; }
-  size_t TileBytes(size_t i) const override { return tiles_[i] ? tiles_[i]->byte_size() : 0; }
 
  private:
   std::vector<std::optional<terrain::Tile>> tiles_;

@@ -23,7 +23,8 @@ add_library(terrain_api STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/openapi_embed.cc
 )
 add_library(terrain::api ALIAS terrain_api)
-target_link_libraries(terrain_api PUBLIC terrain::core PRIVATE nlohmann_json::nlohmann_json terrain_warnings)
+# terrain::platform is public: api/parallel.h asks it for the cores in its inline WorkerCores.
+target_link_libraries(terrain_api PUBLIC terrain::core terrain::platform PRIVATE nlohmann_json::nlohmann_json terrain_warnings)
 # The viewer (mesh export, hillshade PNGs, the static page): OpenImageIO writes
 # the PNGs; the page's files are served from web/dist (env TERRAIN_WEB_DIR
 # overrides it at run time).

@@ -304,9 +304,12 @@ ApiResponse HandlePlace(const Terrain& terrain, const ApiRequest& request, const
     // Discs are checked one by one (kDiscTooLarge); many large ones together
     // would still hold the cores for minutes.
     int64_t disc_cells = 0;
-    for (const PlacementRequest& r : requests) {
+    std::optional<size_t> first_too_large;
+    for (size_t i = 0; i < requests.size(); ++i) {
+      const PlacementRequest& r = requests[i];
       const int64_t cells = DiscCells(terrain.surface, r.x, r.z, r.radius, r.scale);
-      disc_cells += cells > kMaxDiscCells ? 0 : cells;  // refused on its own, before any work
+      if (cells > kMaxDiscCells && !first_too_large) first_too_large = i;
+      disc_cells += cells > kMaxDiscCells ? 0 : cells;  // refused on its own, below
     }
     if (disc_cells > kMaxRequestDiscCells) {
       throw BodyError{{ErrorCode::kTooManyPoints,
@@ -314,6 +317,11 @@ ApiResponse HandlePlace(const Terrain& terrain, const ApiRequest& request, const
                            std::to_string(kMaxRequestDiscCells) +
                            " one request may; send the objects with large radii in smaller requests"}};
     }
+    const auto disc_too_large = [](size_t i) {
+      Invalid("objects[" + std::to_string(i) + "].radius covers more than " + std::to_string(kMaxDiscCells) +
+              " cells; use a smaller radius");
+    };
+    if (first_too_large) disc_too_large(*first_too_large);  // before any placement runs
     std::string out;
     out.reserve(64 + objects.size() * 200);
     out += "{\"placements\":[";
@@ -321,10 +329,7 @@ ApiResponse HandlePlace(const Terrain& terrain, const ApiRequest& request, const
     ParallelFor(requests.size(), [&](size_t i) { placements[i] = Place(terrain.surface, requests[i]); });
     for (size_t i = 0; i < requests.size(); ++i) {
       const Placement& p = placements[i];
-      if (p.status == PlacementStatus::kDiscTooLarge) {
-        Invalid("objects[" + std::to_string(i) + "].radius covers more than " + std::to_string(kMaxDiscCells) +
-                " cells; use a smaller radius");
-      }
+      if (p.status == PlacementStatus::kDiscTooLarge) disc_too_large(i);  // DiscCells above agrees; kept as a guard
       if (i) out += ',';
       out += "{\"id\":";
       const auto id = objects[i].find("id");

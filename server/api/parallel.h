@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "core/tile_cache.h"
-#include "core/usable_cores.h"
+#include "platform/usable_cores.h"
 
 namespace terrain::api {
 

@@ -36,7 +36,8 @@ struct GeoProfileSample {
   ProfileSampleKind kind;
 };
 
-// Fails (InvalidArgument) like Profile(), and for a lat outside [-90, 90].
+// Fails like Profile() (InvalidArgument for a bad request, ResourceExhausted
+// past max_samples), and with InvalidArgument for a lat outside [-90, 90].
 Result<std::vector<GeoProfileSample>> GeodesicProfile(const Surface& surface, const GeoFrame& frame,
                                                       const GeoProfileRequest& request);
 

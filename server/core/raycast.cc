@@ -123,7 +123,6 @@ RayHit CastRay(const Surface& surface, const Ray& ray, const GeoFrame* geo) {
     case Clip::kWalk: break;
   }
   const Vec3 o = r.o, dir = r.dir;
-  const double len = 1.0;
   const GridFrame& f = surface.spec().frame;
   const double c0 = r.c0, d0 = r.d0, dc = r.dc, dd = r.dd, t0 = r.t0, t1 = r.t1;
   const double max_c = double(surface.cols() - 1), max_d = double(surface.rows() - 1);
@@ -154,7 +153,7 @@ RayHit CastRay(const Surface& surface, const Ray& ray, const GeoFrame* geo) {
     for (const CellFace* face : {&faces.first, &faces.second}) {
       if (!face->has_data) continue;
       const double t = IntersectFace(*face, rel, dir);
-      if (t >= 0.0 && t <= ray.max_distance / len && t < best->t) *best = {t, *face};
+      if (t >= 0.0 && t <= ray.max_distance && t < best->t) *best = {t, *face};
     }
   };
   // A ground track along a grid line (within Height's tolerance) runs between
@@ -191,7 +190,7 @@ RayHit CastRay(const Surface& surface, const Ray& ray, const GeoFrame* geo) {
       const double t = best.t + 0.0;  // not -0: a ray from on the surface is 0 away
       result.hit = true;
       result.position = {o.x + t * dir.x, o.y + t * dir.y, o.z + t * dir.z};
-      result.distance = t * len;
+      result.distance = t;
       result.normal = FaceNormal(best.face, f, geo ? geo->ScaleAt(result.position[0], result.position[2])
                                                    : MetricScale{}).array();
       return result;

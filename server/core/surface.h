@@ -159,7 +159,8 @@ std::array<double, 3> FaceNormalFromSlopes(double dy_ds, double dy_dt, double sp
 
 class Surface {
  public:
-  // Kept cells within this distance (in cells) outside the edge count as on it.
+  // A point this close (in cells) outside the grid's edge counts as on it;
+  // the same tolerance snaps points to grid lines and diagonals.
   static constexpr double kBoundsEpsilonCells = 1e-9;
 
   // Builds the world from tile_rows * tile_cols tiles in row-major order

@@ -25,13 +25,6 @@ enum class SampleType : uint8_t { kU8, kU16, kI16, kF32 };
 const char* SampleTypeName(SampleType type);  // "u8", "u16", "i16", "f32"
 size_t SampleSize(SampleType type);            // bytes per sample
 
-// The C++ type that stores samples of each SampleType.
-template <SampleType T> struct SampleTraits;
-template <> struct SampleTraits<SampleType::kU8> { using type = uint8_t; static constexpr double kMax = 255.0; };
-template <> struct SampleTraits<SampleType::kU16> { using type = uint16_t; static constexpr double kMax = 65535.0; };
-template <> struct SampleTraits<SampleType::kI16> { using type = int16_t; static constexpr double kMax = 0; };
-template <> struct SampleTraits<SampleType::kF32> { using type = float; static constexpr double kMax = 0; };
-
 class Tile {
  public:
   Tile() = default;

@@ -88,8 +88,6 @@ class TileProvider {
  public:
   virtual ~TileProvider() = default;
   virtual Result<Tile> Load(size_t tile_index) const = 0;
-  // Bytes the tile will occupy once loaded (width * height * sample size).
-  virtual size_t TileBytes(size_t tile_index) const = 0;
   // Names the tile (its file) in messages before it is loaded.
   virtual std::string TileLabel(size_t tile_index) const { return "tile " + std::to_string(tile_index); }
   // True when tile i is memory-mapped rather than read (for tests and logs).

@@ -35,4 +35,4 @@ add_library(terrain_io STATIC
 add_library(terrain::io ALIAS terrain_io)
 target_link_libraries(terrain_io
   PUBLIC terrain::core Threads::Threads
-  PRIVATE nlohmann_json::nlohmann_json terrain_openimageio terrain_geotiff terrain_warnings)
+  PRIVATE nlohmann_json::nlohmann_json terrain_openimageio terrain_geotiff terrain::platform terrain_warnings)

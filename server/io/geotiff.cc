@@ -19,7 +19,6 @@
 
 #include "io/file_check.h"
 #include "io/hgt_folder.h"
-#include "io/terrain_loader.h"
 
 namespace terrain {
 namespace {
@@ -350,12 +349,6 @@ Result<Manifest> GeoTiffManifest(const std::string& path) {
   m.tiles.push_back({0, 0, path});
   m.geo = info->geo;
   return m;
-}
-
-Result<std::shared_ptr<const Terrain>> LoadGeoTiff(const std::string& path) {
-  Result<Manifest> m = GeoTiffManifest(path);
-  if (!m.ok()) return m.status();
-  return LoadTerrain(*m);
 }
 
 }  // namespace terrain

@@ -58,7 +58,4 @@ Result<GeoTiffInfo> ReadGeoTiffInfo(const std::string& path);
 // The single-file Manifest of a GeoTIFF.
 Result<Manifest> GeoTiffManifest(const std::string& path);
 
-// GeoTiffManifest, then LoadTerrain.
-Result<std::shared_ptr<const Terrain>> LoadGeoTiff(const std::string& path);
-
 }  // namespace terrain

@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "io/file_check.h"
-#include "io/terrain_loader.h"
 
 namespace terrain {
 namespace {
@@ -185,12 +184,6 @@ Result<Manifest> HgtFolderManifest(const std::string& folder) {
   geo.type = GeoSpec::Type::kGeographic;
   m.geo = geo;
   return m;
-}
-
-Result<std::shared_ptr<const Terrain>> LoadHgtFolder(const std::string& folder) {
-  Result<Manifest> m = HgtFolderManifest(folder);
-  if (!m.ok()) return m.status();
-  return LoadTerrain(*m);
 }
 
 }  // namespace terrain

@@ -12,8 +12,8 @@
 //
 // The folder becomes the Manifest a terrain.json would have given:
 //   name          the folder's name, lower-cased, every character other than
-//                 a-z and 0-9 (each UTF-8 character, '_' included) as '-',
-//                 cut to 64 characters ("My DEM_2" -> "my-dem-2")
+//                 a-z, 0-9 and '_' (each UTF-8 character) as '-', cut to 64
+//                 characters ("My DEM_2" -> "my-dem_2")
 //   geo           {"type": "geographic"}: local x = longitude, z = latitude
 //   cell_spacing  1/3600 or 1/1200 degree
 //   tiles         one tile slot per whole degree from the southern-most to the
@@ -53,8 +53,5 @@ std::string TerrainNameFrom(const std::string& file_name);
 // The Manifest of an .hgt folder; checks every file's name and size and the
 // folder's name, reads no samples. Errors are one line naming the file.
 Result<Manifest> HgtFolderManifest(const std::string& folder);
-
-// HgtFolderManifest, then LoadTerrain.
-Result<std::shared_ptr<const Terrain>> LoadHgtFolder(const std::string& folder);
 
 }  // namespace terrain

@@ -11,7 +11,7 @@
 #include "io/geotiff.h"
 #include "io/hgt_folder.h"
 #include "io/tile_reader.h"
-#include "core/usable_cores.h"
+#include "platform/usable_cores.h"
 
 namespace terrain {
 namespace {
@@ -135,7 +135,6 @@ class FileTileProvider final : public TileProvider {
  public:
   struct Source {
     std::string path;
-    size_t bytes = 0;
     bool mapped = false;
   };
   FileTileProvider(std::vector<Source> sources, std::optional<RawFormat> raw, bool flip_rows)
@@ -146,7 +145,6 @@ class FileTileProvider final : public TileProvider {
     if (s.mapped) return MapRawTile(s.path, *raw_);
     return ReadTile(s.path, raw_, flip_rows_);
   }
-  size_t TileBytes(size_t i) const override { return sources_[i].bytes; }
   std::string TileLabel(size_t i) const override { return sources_[i].path; }
   bool MemoryMapped(size_t i) const override { return sources_[i].mapped; }
 
@@ -197,7 +195,6 @@ Result<std::shared_ptr<const Terrain>> LoadLazy(const Manifest& m, const LoadOpt
     const size_t index = size_t(row) * size_t(spec.layout.tile_cols) + size_t(ref.col);
     present[index] = true;
     sources[index].path = ref.path;
-    sources[index].bytes = size_t(h.width) * size_t(h.height) * SampleSize(h.type);
     sources[index].mapped = IsRawPath(ref.path) && m.raw && RawIsMappable(*m.raw, m.rows_run_north);
   }
   FinishSpec(m, &spec);

@@ -171,6 +171,10 @@ def exchange(server, raw: bytes, wait=4.0):
             return data, time.monotonic() - start
 
 
+# Closed because of the request, not by the 5 s keep-alive idle limit: well under that limit,
+# with room for a loaded machine.
+CLOSED_AT_ONCE_S = 3.5
+
 BODY = b'{"points": [[0, 0]]}'
 HEIGHTS = b"POST /v1/terrains/rand/heights HTTP/1.1\r\nHost: t\r\nContent-Type: application/json\r\n"
 AMBIGUOUS_FRAMING = {
@@ -196,7 +200,7 @@ def test_ambiguous_framing_is_refused_and_the_connection_closed(main_server, nam
     assert head.startswith(b"HTTP/1.1 400 "), (name, data[:300])
     assert b'"invalid_parameter"' in body, (name, body)
     assert data.count(b"HTTP/1.1 ") == 1, (name, data)
-    assert closed_after is not None and closed_after < 2, (name, closed_after)
+    assert closed_after is not None and closed_after < CLOSED_AT_ONCE_S, (name, closed_after)
 
 
 def test_agreeing_duplicate_content_lengths_and_chunked_alone_are_served(main_server):
@@ -218,7 +222,7 @@ def test_a_body_no_route_reads_closes_the_connection(main_server):
                                   % (len(inner), inner))
     assert data.startswith(b"HTTP/1.1 200 ") and data.count(b"HTTP/1.1 ") == 1, data[:300]
     assert b"connection: close" in data.lower()
-    assert closed_after is not None and closed_after < 2, closed_after
+    assert closed_after is not None and closed_after < CLOSED_AT_ONCE_S, closed_after
 
 
 def test_pri_with_a_chunked_body_is_answered_without_reading_it(main_server):
@@ -253,7 +257,7 @@ def test_compressed_request_bodies_are_refused_and_identity_is_served(main_serve
     head, _, body = data.partition(b"\r\n\r\n")
     assert head.startswith(b"HTTP/1.1 415 "), data[:300]
     assert b'"unsupported_media_type"' in body and b"gzip" in body, body
-    assert closed_after is not None and closed_after < 2, closed_after
+    assert closed_after is not None and closed_after < CLOSED_AT_ONCE_S, closed_after
     data, _ = exchange(main_server, HEIGHTS + b"Content-Encoding: Identity\r\nContent-Length: %d\r\nConnection: close"
                        b"\r\n\r\n%s" % (len(BODY), BODY))
     assert data.startswith(b"HTTP/1.1 200 ") and b'{"heights":[' in data, data[:300]

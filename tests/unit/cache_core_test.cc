@@ -53,7 +53,6 @@ class TestProvider final : public TileProvider {
     const void* data = copy->data();
     return Tile(src.type(), src.width(), src.height(), std::move(copy), data, src.label());
   }
-  size_t TileBytes(size_t i) const override { return tiles_[i] ? tiles_[i]->byte_size() : 0; }
   std::string TileLabel(size_t i) const override { return tiles_[i] ? tiles_[i]->label() : "hole"; }
 
   mutable std::atomic<int> calls{0};

@@ -250,7 +250,6 @@ class LendingProvider final : public TileProvider {
  public:
   explicit LendingProvider(const std::vector<std::optional<Tile>>& tiles) : tiles_(tiles) {}
   Result<Tile> Load(size_t i) const override { return *tiles_[i]; }
-  size_t TileBytes(size_t i) const override { return tiles_[i] ? tiles_[i]->byte_size() : 0; }
 
  private:
   std::vector<std::optional<Tile>> tiles_;
