@@ -214,7 +214,7 @@ int main(int argc, char** argv) {
     load.cache->SetFailureLogger([](const terrain::Status& s) {
       static std::atomic<uint64_t> failures{0};
       std::fprintf(stderr, "terrain-server: tile load failed (%llu so far): %s\n",
-                   static_cast<unsigned long long>(failures.fetch_add(1) + 1), s.message().c_str());
+                   static_cast<unsigned long long>(failures.fetch_add(1) + 1), PrintableLine(s.message()).c_str());
     });
   }
 
@@ -225,8 +225,8 @@ int main(int argc, char** argv) {
   }
   std::vector<std::shared_ptr<const terrain::Terrain>> terrains = std::move(loaded).value();
   for (const auto& t : terrains) {
-    std::fprintf(stderr, "loaded terrain '%s' from %s: %lld x %lld samples%s\n", t->name.c_str(),
-                 t->manifest_path.c_str(), static_cast<long long>(t->surface.rows()),
+    std::fprintf(stderr, "loaded terrain '%s' from %s: %lld x %lld samples%s\n", PrintableLine(t->name).c_str(),
+                 PrintableLine(t->manifest_path).c_str(), static_cast<long long>(t->surface.rows()),
                  static_cast<long long>(t->surface.cols()),
                  t->surface.lazy() ? " (tiles validated, loaded on first use)" : "");
   }
@@ -241,7 +241,7 @@ int main(int argc, char** argv) {
   std::string error;
   const int port = server.Bind(&error);
   if (port < 0) {
-    std::fprintf(stderr, "terrain-server: %s\n", error.c_str());
+    std::fprintf(stderr, "terrain-server: %s\n", PrintableLine(error).c_str());
     return 1;
   }
   // An IPv6 address goes in brackets, as in any URL.
@@ -260,7 +260,7 @@ int main(int argc, char** argv) {
           std::fprintf(stderr, "terrain-server: SIGHUP: terrains reloaded\n");
         } else {
           std::fprintf(stderr, "terrain-server: SIGHUP: reload failed, previous terrains keep serving: %s\n",
-                       status.message().c_str());
+                       PrintableLine(status.message()).c_str());
         }
         continue;
       }

@@ -376,9 +376,23 @@ void Service::RecordLibraryAnswer(std::string_view method, std::string_view path
 
 void Service::Log(std::string_view method, std::string_view path, int status, size_t points, uint64_t micros) {
   if (config_.access_log == nullptr) return;
+  // The path arrives percent-decoded: "%0A" or "%1B[31m" in a URL would
+  // forge a log line or reach a terminal. Control bytes are written as \xNN.
+  char printable[520];
+  size_t length = 0;
+  for (const char ch : path.substr(0, 512)) {
+    const unsigned char c = static_cast<unsigned char>(ch);
+    if (c >= 0x20 && c != 0x7f) {
+      printable[length++] = ch;
+    } else if (length + 4 <= sizeof printable) {
+      std::snprintf(printable + length, 5, "\\x%02x", c);
+      length += 4;
+    }
+    if (length + 4 > sizeof printable) break;
+  }
   char line[640];
   const int n = std::snprintf(line, sizeof line, "%.*s %.*s %d points=%zu us=%llu\n", int(method.size()),
-                              method.data(), int(std::min<size_t>(path.size(), 512)), path.data(), status, points,
+                              method.data(), int(length), printable, status, points,
                               static_cast<unsigned long long>(micros));
   // One fwrite per line: stdio's own lock keeps lines whole across threads.
   std::fwrite(line, 1, size_t(std::clamp(n, 0, int(sizeof line) - 1)), config_.access_log);

@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import os
 import random
+import re
 import resource
 import shutil
 import signal
@@ -395,3 +396,30 @@ def test_a_broken_geokey_directory_is_one_line_with_libgeotiffs_reason(tmp_path)
     lines = p.stderr.strip().splitlines()
     assert len(lines) == 1, p.stderr
     assert str(bad) in lines[0] and "cannot read GeoTIFF keys: " in lines[0] and "count=0" in lines[0], p.stderr
+
+
+def test_access_log_has_one_line_a_request(fresh_server, terrains):
+    """METHOD PATH STATUS points=N us=MICROSECONDS on standard error, one line a request; a path
+    whose percent-decoding holds a newline or a terminal escape cannot forge or colour a line."""
+    server = fresh_server(terrains["rand"].manifest_path)
+    with requests.Session() as s:
+        assert s.get(server.url + "/v1/terrains/rand/height", params={"x": 0, "z": 0}, timeout=10).status_code == 200
+        r = s.post(server.url + "/v1/terrains/rand/heights", json={"points": [[0, 0], [1, 1], [1e9, 0]]}, timeout=10)
+        assert r.status_code == 200
+        assert s.get(server.url + "/v1/terrains/x%0Aforged%20GET%20/%20200%1B%5B31m", timeout=10).status_code == 404
+    server.send_signal(signal.SIGTERM)
+    assert server.wait(timeout=10) == 0
+    lines = [line for line in server.stderr().splitlines() if " points=" in line]
+    assert len(lines) == 3, lines
+    assert re.fullmatch(r"GET /v1/terrains/rand/height 200 points=1 us=\d+", lines[0]), lines[0]
+    assert re.fullmatch(r"POST /v1/terrains/rand/heights 200 points=3 us=\d+", lines[1]), lines[1]
+    assert re.fullmatch(r"GET /v1/terrains/x\\x0aforged GET / 200\\x1b\[31m 404 points=0 us=\d+", lines[2]), lines[2]
+    assert not any(line.startswith("forged") for line in server.stderr().splitlines())
+
+
+def test_no_access_log_writes_no_request_lines(fresh_server, terrains):
+    server = fresh_server("--no-access-log", terrains["rand"].manifest_path)
+    assert requests.get(server.url + "/v1/terrains/rand/height", params={"x": 0, "z": 0}, timeout=10).status_code == 200
+    server.send_signal(signal.SIGTERM)
+    assert server.wait(timeout=10) == 0
+    assert not [line for line in server.stderr().splitlines() if " points=" in line], server.stderr()
