@@ -210,11 +210,12 @@ ApiResponse HandleOpenTopoData(const Terrain* terrain, std::string_view name, co
     out += "],\"status\":\"OK\"}";
     if (tiles.failed()) {
       const ApiError e = TileUnavailableError(tiles.first().message(), tiles.count());
-      return JsonAnswer(503, "{\"error\":" + JsonQuote(e.message) + ",\"status\":\"SERVER_ERROR\"}");
+      return JsonAnswer(HttpStatusFor(e.code), "{\"error\":" + JsonQuote(e.message) + ",\"status\":\"SERVER_ERROR\"}");
     }
     return JsonAnswer(200, std::move(out), points.size());
   } catch (const CompatError& e) {
-    return JsonAnswer(400, "{\"error\":" + JsonQuote(e.message) + ",\"status\":\"INVALID_REQUEST\"}");
+    return JsonAnswer(HttpStatusFor(ErrorCode::kInvalidParameter),
+                      "{\"error\":" + JsonQuote(e.message) + ",\"status\":\"INVALID_REQUEST\"}");
   }
 }
 
@@ -275,12 +276,12 @@ ApiResponse HandleOpenElevation(const std::vector<const Terrain*>& geo_terrains,
     }
     out += "]}";
     if (tiles.failed()) {
-      return JsonAnswer(503, "{\"error\":" +
-                                 JsonQuote(TileUnavailableError(tiles.first().message(), tiles.count()).message) + "}");
+      const ApiError e = TileUnavailableError(tiles.first().message(), tiles.count());
+      return JsonAnswer(HttpStatusFor(e.code), "{\"error\":" + JsonQuote(e.message) + "}");
     }
     return JsonAnswer(200, std::move(out), points.size());
   } catch (const CompatError& e) {
-    return JsonAnswer(400, "{\"error\":" + JsonQuote(e.message) + "}");
+    return JsonAnswer(HttpStatusFor(ErrorCode::kInvalidParameter), "{\"error\":" + JsonQuote(e.message) + "}");
   }
 }
 

@@ -1,6 +1,7 @@
 // The API's error codes and the one table that maps them to HTTP statuses
 // (../shared/spec/API.md section 4). Nothing else in the server picks a status
-// for an error.
+// for an error: the compatibility routes write their errors in the shapes of
+// the services they imitate, with statuses from this table too.
 #pragma once
 
 #include <string>
