@@ -1,7 +1,8 @@
-// Benchmarks of the geometry queries: Place (radius 0, and a disc of 5 cells)
-// and CastRay (short rays of about 10 cells, and rays across the whole
-// world), on a 4097 x 4097 u16 world of 16 x 16 tiles of 257 (32 MiB) with
-// smooth synthetic relief. items/s counts placements or rays.
+// Benchmarks of the geometry queries: Place (radius 0, and a disc of 5 cells),
+// CastRay (short rays of about 10 cells, and rays across the whole world) and
+// Profile (a path across the world, spaced and exact), on a 4097 x 4097 u16
+// world of 16 x 16 tiles of 257 (32 MiB) with smooth synthetic relief.
+// items/s counts placements, rays or profile samples.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "core/placement.h"
+#include "core/profile.h"
 #include "core/raycast.h"
 #include "core/surface.h"
 
@@ -106,6 +108,32 @@ void BM_Raycast(benchmark::State& state) {
   state.counters["hit_fraction"] = double(hits) / double(std::max<size_t>(1, state.iterations()));
 }
 BENCHMARK(BM_Raycast)->Arg(0)->Arg(1)->ArgName("world_crossing");
+
+// A zig-zag path of 8 legs across the world, sampled every 0.7 m (about 20 000
+// samples), or exactly (every cell edge and diagonal crossed: about 64 000).
+void BM_Profile(benchmark::State& state) {
+  const Surface& world = World();
+  std::vector<terrain::Point2> path;
+  for (int i = 0; i <= 8; ++i) path.push_back({-kHalf + 1 + i * (2 * kHalf - 2) / 8, (i % 2 ? 1 : -1) * 0.9 * kHalf});
+  terrain::ProfileRequest r;
+  r.path = path;
+  const bool exact = state.range(0) != 0;
+  r.exact = exact;
+  r.spacing = exact ? 50.0 : 0.7;
+  r.max_samples = 1 << 22;
+  size_t samples = 0;
+  for (auto _ : state) {
+    const auto out = terrain::Profile(world, r);
+    if (!out.ok()) {
+      state.SkipWithError(out.status().message().c_str());
+      break;
+    }
+    samples += out->size();
+    benchmark::DoNotOptimize(out->data());
+  }
+  state.SetItemsProcessed(int64_t(samples));
+}
+BENCHMARK(BM_Profile)->Arg(0)->Arg(1)->ArgName("exact")->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

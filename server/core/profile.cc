@@ -188,7 +188,17 @@ Result<std::vector<ProfileSample>> Profile(const Surface& surface, const Profile
     return ResourceExhausted("the profile has " + std::to_string(out.size()) + " samples, more than the limit of " +
                              std::to_string(r.max_samples) + "; use a larger spacing or fewer samples");
   }
-  for (ProfileSample& s : out) s.height = surface.Height(s.x, s.z).height;
+  // Batches of the batch kernel (the vector one where it runs), not a query
+  // a sample; chunks on the stack, so no buffer the size of the answer.
+  constexpr size_t kChunk = 512;
+  Point2 points[kChunk];
+  double heights[kChunk];
+  for (size_t base = 0; base < out.size(); base += kChunk) {
+    const size_t n = std::min(kChunk, out.size() - base);
+    for (size_t i = 0; i < n; ++i) points[i] = {out[base + i].x, out[base + i].z};
+    surface.Heights({points, n}, {heights, n});
+    for (size_t i = 0; i < n; ++i) out[base + i].height = heights[i];
+  }
   return out;
 }
 
