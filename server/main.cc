@@ -82,44 +82,73 @@ long ParseCount(std::string_view flag, std::string_view value, long min, long ma
   return v;
 }
 
+// One command-line flag: its name, whether the next argument is its value,
+// and what it does to the options. `value` is empty for flags without one.
+struct Flag {
+  std::string_view name;
+  bool takes_value;
+  void (*apply)(std::string_view flag, std::string_view value, Options& o);
+};
+
+[[noreturn]] void PrintUsageAndExit(std::string_view, std::string_view, Options&) {
+  std::fwrite(kUsage.data(), 1, kUsage.size(), stdout);
+  std::exit(0);
+}
+
+// Every flag (kUsage describes them).
+constexpr Flag kFlags[] = {
+    {"--help", false, PrintUsageAndExit},
+    {"-h", false, PrintUsageAndExit},
+    {"--host", true, [](std::string_view, std::string_view v, Options& o) { o.http.host = std::string(v); }},
+    {"--port", true,
+     [](std::string_view f, std::string_view v, Options& o) { o.http.port = int(ParseCount(f, v, 0, 65535)); }},
+    {"--threads", true,
+     [](std::string_view f, std::string_view v, Options& o) { o.http.threads = int(ParseCount(f, v, 1, 4096)); }},
+    {"--max-points", true,
+     [](std::string_view f, std::string_view v, Options& o) {
+       o.service.max_points = size_t(ParseCount(f, v, 1, 1'000'000'000));
+     }},
+    {"--max-body-mb", true,
+     [](std::string_view f, std::string_view v, Options& o) {
+       o.service.max_body_bytes = size_t(ParseCount(f, v, 1, 1 << 20)) << 20;
+     }},
+    {"--cache-mb", true,
+     [](std::string_view f, std::string_view v, Options& o) { o.cache_mb = ParseCount(f, v, 0, 1L << 40); }},
+    {"--read-timeout-s", true,
+     [](std::string_view f, std::string_view v, Options& o) {
+       o.http.read_timeout_s = int(ParseCount(f, v, 1, 3600));
+     }},
+    {"--write-timeout-s", true,
+     [](std::string_view f, std::string_view v, Options& o) {
+       o.http.write_timeout_s = int(ParseCount(f, v, 1, 3600));
+     }},
+    {"--admin-token", true,
+     [](std::string_view, std::string_view v, Options& o) {
+       if (v.empty()) Fail("--admin-token needs a non-empty token");
+       o.service.admin_token = std::string(v);
+     }},
+    {"--trust-manifests", false, [](std::string_view, std::string_view, Options& o) { o.trust_manifests = true; }},
+    {"--no-access-log", false, [](std::string_view, std::string_view, Options& o) { o.access_log = false; }},
+};
+
+const Flag* FindFlag(std::string_view arg) {
+  for (const Flag& flag : kFlags) {
+    if (flag.name == arg) return &flag;
+  }
+  return nullptr;
+}
+
 Options ParseOptions(int argc, char** argv) {
   Options o;
   for (int i = 1; i < argc; ++i) {
-    std::string_view arg = argv[i];
-    std::string_view value;
-    const bool takes_value = arg == "--host" || arg == "--port" || arg == "--threads" || arg == "--max-points" ||
-                             arg == "--max-body-mb" || arg == "--cache-mb" || arg == "--read-timeout-s" ||
-                             arg == "--write-timeout-s" || arg == "--admin-token";
-    if (takes_value) {
-      if (i + 1 >= argc) Fail(std::string(arg) + " needs a value");
-      value = argv[++i];
-    }
-    if (arg == "--help" || arg == "-h") {
-      std::fwrite(kUsage.data(), 1, kUsage.size(), stdout);
-      std::exit(0);
-    } else if (arg == "--host") {
-      o.http.host = std::string(value);
-    } else if (arg == "--port") {
-      o.http.port = int(ParseCount(arg, value, 0, 65535));
-    } else if (arg == "--threads") {
-      o.http.threads = int(ParseCount(arg, value, 1, 4096));
-    } else if (arg == "--max-points") {
-      o.service.max_points = size_t(ParseCount(arg, value, 1, 1'000'000'000));
-    } else if (arg == "--max-body-mb") {
-      o.service.max_body_bytes = size_t(ParseCount(arg, value, 1, 1 << 20)) << 20;
-    } else if (arg == "--cache-mb") {
-      o.cache_mb = ParseCount(arg, value, 0, 1L << 40);
-    } else if (arg == "--read-timeout-s") {
-      o.http.read_timeout_s = int(ParseCount(arg, value, 1, 3600));
-    } else if (arg == "--write-timeout-s") {
-      o.http.write_timeout_s = int(ParseCount(arg, value, 1, 3600));
-    } else if (arg == "--admin-token") {
-      if (value.empty()) Fail("--admin-token needs a non-empty token");
-      o.service.admin_token = std::string(value);
-    } else if (arg == "--trust-manifests") {
-      o.trust_manifests = true;
-    } else if (arg == "--no-access-log") {
-      o.access_log = false;
+    const std::string_view arg = argv[i];
+    if (const Flag* flag = FindFlag(arg)) {
+      std::string_view value;
+      if (flag->takes_value) {
+        if (i + 1 >= argc) Fail(std::string(arg) + " needs a value");
+        value = argv[++i];
+      }
+      flag->apply(arg, value, o);
     } else if (arg.starts_with("-") && arg != "-") {
       Fail("unknown option '" + std::string(arg) + "'; see --help");
     } else {
@@ -185,17 +214,14 @@ std::string PrintableLine(const std::string& s) {
   return out;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  Options options = ParseOptions(argc, argv);
-  if (options.terrains.empty()) options.terrains.push_back(DefaultDataDir());
-
-  // Block the stop signals before anything starts a thread: threads inherit
-  // the mask, and OpenImageIO's decoding pool (TIFF, EXR, colour PNG tiles)
-  // starts during the load; a signal delivered to one of its threads would
-  // kill the process instead of stopping or reloading it. One thread below
-  // waits for them (a signal sent during the load waits for it).
+// Blocks the stop signals (SIGTERM, SIGINT, SIGHUP) in this thread and
+// ignores SIGPIPE; returns the set for sigwait. Call it before anything
+// starts a thread: threads inherit the mask, and OpenImageIO's decoding pool
+// (TIFF, EXR, colour PNG tiles) starts during the load; a signal delivered to
+// one of its threads would kill the process instead of stopping or reloading
+// it. signal_thread (ServeUntilStopped) waits for them; a signal sent during
+// the load waits for it.
+sigset_t BlockStopSignals() {
   sigset_t stop_signals;
   sigemptyset(&stop_signals);
   sigaddset(&stop_signals, SIGTERM);
@@ -203,10 +229,13 @@ int main(int argc, char** argv) {
   sigaddset(&stop_signals, SIGHUP);
   pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
   signal(SIGPIPE, SIG_IGN);
+  return stop_signals;
+}
 
-  // --cache-mb > 0: one cache (one budget) for every terrain of the process,
-  // kept across reloads. Tile load failures are logged here and counted by
-  // the cache (/metrics); the request that hit one answers 503.
+// --cache-mb > 0: one cache (one budget) for every terrain of the process,
+// kept across reloads. Tile load failures are logged here and counted by
+// the cache (/metrics); the request that hit one answers 503.
+terrain::LoadOptions MakeLoadOptions(const Options& options) {
   terrain::LoadOptions load;
   load.trust_manifest_paths = options.trust_manifests;
   if (options.cache_mb > 0) {
@@ -217,6 +246,74 @@ int main(int argc, char** argv) {
                    static_cast<unsigned long long>(failures.fetch_add(1) + 1), PrintableLine(s.message()).c_str());
     });
   }
+  return load;
+}
+
+// One line on standard error per loaded terrain.
+void LogLoaded(const std::vector<std::shared_ptr<const terrain::Terrain>>& terrains) {
+  for (const auto& t : terrains) {
+    std::fprintf(stderr, "loaded terrain '%s' from %s: %lld x %lld samples%s\n", PrintableLine(t->name).c_str(),
+                 PrintableLine(t->manifest_path).c_str(), static_cast<long long>(t->surface.rows()),
+                 static_cast<long long>(t->surface.cols()),
+                 t->surface.lazy() ? " (tiles validated, loaded on first use)" : "");
+  }
+}
+
+// The first line on standard output, flushed at once: clients wait for it.
+void PrintListening(const std::string& host, int port) {
+  // An IPv6 address goes in brackets, as in any URL.
+  const bool ipv6 = host.find(':') != std::string::npos;
+  std::printf("listening on http://%s%s%s:%d\n", ipv6 ? "[" : "", host.c_str(), ipv6 ? "]" : "", port);
+  std::fflush(stdout);
+}
+
+// signal_thread's loop: SIGHUP reloads the terrains (and keeps waiting);
+// SIGTERM or SIGINT stops the server and returns.
+void RunSignalLoop(const sigset_t& stop_signals, terrain::api::Service& service, terrain::api::HttpServer& server,
+                   const std::atomic<bool>& serve_returned) {
+  while (true) {
+    int sig = 0;
+    sigwait(&stop_signals, &sig);
+    if (sig == SIGHUP) {
+      const terrain::Status status = service.Reload();
+      if (status.ok()) {
+        std::fprintf(stderr, "terrain-server: SIGHUP: terrains reloaded\n");
+      } else {
+        std::fprintf(stderr, "terrain-server: SIGHUP: reload failed, previous terrains keep serving: %s\n",
+                     PrintableLine(status.message()).c_str());
+      }
+      continue;
+    }
+    std::fprintf(stderr, "terrain-server: %s received, finishing requests in flight\n", strsignal(sig));
+    // httplib's stop() does nothing before its accept loop runs, so a
+    // signal that came during the load would be lost: wait for the loop.
+    while (!server.IsRunning() && !serve_returned.load()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    server.Stop();
+    return;
+  }
+}
+
+// Serves on the bound server until a stop signal (or a failure of the
+// listening socket) ends it; signal_thread handles the signals meanwhile.
+void ServeUntilStopped(const sigset_t& stop_signals, terrain::api::Service& service,
+                       terrain::api::HttpServer& server) {
+  std::atomic<bool> serve_returned{false};
+  std::thread signal_thread([&] { RunSignalLoop(stop_signals, service, server, serve_returned); });
+  server.Serve();
+  serve_returned.store(true);
+  // Serve() also returns if the listening socket fails; wake signal_thread then.
+  pthread_kill(signal_thread.native_handle(), SIGTERM);
+  signal_thread.join();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options options = ParseOptions(argc, argv);
+  if (options.terrains.empty()) options.terrains.push_back(DefaultDataDir());
+
+  const sigset_t stop_signals = BlockStopSignals();
+  const terrain::LoadOptions load = MakeLoadOptions(options);
 
   auto loaded = LoadAll(options.terrains, load);
   if (!loaded.ok()) {
@@ -224,12 +321,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::vector<std::shared_ptr<const terrain::Terrain>> terrains = std::move(loaded).value();
-  for (const auto& t : terrains) {
-    std::fprintf(stderr, "loaded terrain '%s' from %s: %lld x %lld samples%s\n", PrintableLine(t->name).c_str(),
-                 PrintableLine(t->manifest_path).c_str(), static_cast<long long>(t->surface.rows()),
-                 static_cast<long long>(t->surface.cols()),
-                 t->surface.lazy() ? " (tiles validated, loaded on first use)" : "");
-  }
+  LogLoaded(terrains);
 
   options.service.access_log = options.access_log ? stderr : nullptr;
   terrain::api::Service service(std::move(terrains), options.service);
@@ -244,39 +336,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "terrain-server: %s\n", PrintableLine(error).c_str());
     return 1;
   }
-  // An IPv6 address goes in brackets, as in any URL.
-  const bool ipv6 = options.http.host.find(':') != std::string::npos;
-  std::printf("listening on http://%s%s%s:%d\n", ipv6 ? "[" : "", options.http.host.c_str(), ipv6 ? "]" : "", port);
-  std::fflush(stdout);
+  PrintListening(options.http.host, port);
 
-  std::atomic<bool> serve_returned{false};
-  std::thread stopper([&] {
-    while (true) {
-      int sig = 0;
-      sigwait(&stop_signals, &sig);
-      if (sig == SIGHUP) {
-        const terrain::Status status = service.Reload();
-        if (status.ok()) {
-          std::fprintf(stderr, "terrain-server: SIGHUP: terrains reloaded\n");
-        } else {
-          std::fprintf(stderr, "terrain-server: SIGHUP: reload failed, previous terrains keep serving: %s\n",
-                       PrintableLine(status.message()).c_str());
-        }
-        continue;
-      }
-      std::fprintf(stderr, "terrain-server: %s received, finishing requests in flight\n", strsignal(sig));
-      // httplib's stop() does nothing before its accept loop runs, so a
-      // signal that came during the load would be lost: wait for the loop.
-      while (!server.IsRunning() && !serve_returned.load()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-      server.Stop();
-      return;
-    }
-  });
-  server.Serve();
-  serve_returned.store(true);
-  // Serve() also returns if the listening socket fails; wake the stopper then.
-  pthread_kill(stopper.native_handle(), SIGTERM);
-  stopper.join();
+  ServeUntilStopped(stop_signals, service, server);
   std::fprintf(stderr, "terrain-server: stopped\n");
   return 0;
 }

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "api/json_number.h"
+#include "core/hillshade.h"
 
 namespace terrain::api {
 namespace {
@@ -252,135 +253,96 @@ ApiResponse HandleMesh(const Terrain& terrain, const ApiRequest& request, const 
 
 namespace {
 
-// The elevation tint: green lowlands, tan and brown slopes, white tops.
-void Tint(double t, double rgb[3]) {
-  static constexpr double kStops[][4] = {{0.00, 58, 110, 64},   {0.25, 122, 158, 84}, {0.50, 201, 184, 121},
-                                         {0.75, 150, 112, 80},  {0.92, 205, 200, 195}, {1.00, 250, 250, 250}};
-  t = std::clamp(t, 0.0, 1.0);
-  for (size_t k = 1; k < std::size(kStops); ++k) {
-    if (t <= kStops[k][0]) {
-      const double u = (t - kStops[k - 1][0]) / (kStops[k][0] - kStops[k - 1][0]);
-      for (int c = 0; c < 3; ++c) rgb[c] = kStops[k - 1][c + 1] + u * (kStops[k][c + 1] - kStops[k - 1][c + 1]);
-      return;
+// What a hillshade request asks for, checked.
+struct HillshadeRequest {
+  Bounds bbox;
+  int64_t width = 512, height = 0;
+  Light light;  // azimuth 315, altitude 45 unless given
+  bool tint = false;  // color=elevation
+  // Metres per local unit at the bbox's centre: shading (and the default
+  // height's aspect) in metres, for grids in degrees too.
+  MetricScale metric;
+};
+
+// The query of GET .../hillshade.png, or the first thing wrong with it (in
+// this order: unknown or repeated parameters, bbox, width, height, color,
+// azimuth, altitude, then the --max-points limit on width * height).
+std::optional<ApiError> ParseHillshadeRequest(const Terrain& terrain, const ApiRequest& request,
+                                              const ServiceConfig& config, HillshadeRequest* out) {
+  std::map<std::string, std::string, std::less<>> params;
+  if (auto e = ReadParams(request.query, {"width", "height", "bbox", "color", "azimuth", "altitude"}, &params)) {
+    return e;
+  }
+  Bounds& bbox = out->bbox;
+  if (auto e = ParseBbox(params, terrain.surface, &bbox)) return e;
+  constexpr int64_t kMaxSide = 16384;
+  if (auto it = params.find("width"); it != params.end()) {
+    if (auto e = ParseInt("width", it->second, 1, kMaxSide, &out->width)) return e;
+  }
+  const double cx = 0.5 * (bbox.min_x + bbox.max_x), cz = 0.5 * (bbox.min_z + bbox.max_z);
+  const MetricScale metric = terrain.frame ? terrain.frame->ScaleAt(cx, cz) : MetricScale{};
+  out->metric = metric;
+  if (auto it = params.find("height"); it != params.end()) {
+    if (auto e = ParseInt("height", it->second, 1, kMaxSide, &out->height)) return e;
+  } else {
+    const double aspect = ((bbox.max_z - bbox.min_z) * metric.z) / ((bbox.max_x - bbox.min_x) * metric.x);
+    out->height = std::clamp<int64_t>(int64_t(std::lround(double(out->width) * aspect)), 1, kMaxSide);
+  }
+  if (auto it = params.find("color"); it != params.end()) {
+    if (it->second != "gray" && it->second != "elevation") {
+      return ApiError{ErrorCode::kInvalidParameter, "color must be gray or elevation, got " + JsonQuote(it->second)};
+    }
+    out->tint = it->second == "elevation";
+  }
+  if (auto it = params.find("azimuth"); it != params.end()) {
+    if (auto e = ParseNumber("azimuth", it->second, &out->light.azimuth_deg)) return e;
+  }
+  if (auto it = params.find("altitude"); it != params.end()) {
+    if (auto e = ParseNumber("altitude", it->second, &out->light.altitude_deg)) return e;
+    if (out->light.altitude_deg < 0 || out->light.altitude_deg > 90) {
+      return ApiError{ErrorCode::kInvalidParameter, "altitude must be from 0 to 90 degrees"};
     }
   }
-  for (int c = 0; c < 3; ++c) rgb[c] = kStops[std::size(kStops) - 1][c + 1];
+  const int64_t pixels = out->width * out->height;
+  if (pixels > int64_t(config.max_points)) {
+    return ApiError{ErrorCode::kTooManyPoints, "a " + std::to_string(out->width) + " x " +
+                                                   std::to_string(out->height) + " image is " +
+                                                   std::to_string(pixels) +
+                                                   " pixels, more than this server's limit of " +
+                                                   std::to_string(config.max_points) + " (--max-points)"};
+  }
+  return std::nullopt;
+}
+
+// width x height straight-alpha RGBA bytes as a PNG, written by OpenImageIO
+// into memory.
+std::optional<ApiError> EncodePng(const std::vector<uint8_t>& rgba, int width, int height, std::string* out) {
+  std::vector<unsigned char> png;
+  OIIO::Filesystem::IOVecOutput proxy(png);
+  auto writer = OIIO::ImageOutput::create("png");
+  if (!writer) return ApiError{ErrorCode::kInternal, "OpenImageIO has no PNG writer: " + OIIO::geterror()};
+  OIIO::ImageSpec spec(width, height, 4, OIIO::TypeDesc::UINT8);
+  spec.attribute("oiio:UnassociatedAlpha", 1);  // our alpha is straight, as PNG's is
+  spec.attribute("png:compressionLevel", 3);
+  if (!writer->set_ioproxy(&proxy) || !writer->open("hillshade.png", spec) ||
+      !writer->write_image(OIIO::TypeDesc::UINT8, rgba.data()) || !writer->close()) {
+    return ApiError{ErrorCode::kInternal, "the PNG could not be written: " + writer->geterror()};
+  }
+  out->assign(reinterpret_cast<const char*>(png.data()), png.size());
+  return std::nullopt;
 }
 
 }  // namespace
 
 ApiResponse HandleHillshade(const Terrain& terrain, const ApiRequest& request, const ServiceConfig& config) {
-  std::map<std::string, std::string, std::less<>> params;
-  if (auto e = ReadParams(request.query, {"width", "height", "bbox", "color", "azimuth", "altitude"}, &params)) {
-    return ErrorResponse(*e);
-  }
-  const Surface& surface = terrain.surface;
-  Bounds bbox;
-  if (auto e = ParseBbox(params, surface, &bbox)) return ErrorResponse(*e);
-  constexpr int64_t kMaxSide = 16384;
-  int64_t width = 512, height = 0;
-  if (auto it = params.find("width"); it != params.end()) {
-    if (auto e = ParseInt("width", it->second, 1, kMaxSide, &width)) return ErrorResponse(*e);
-  }
-  // Metres per local unit at the bbox's centre: shading (and the default
-  // height's aspect) in metres, for grids in degrees too.
-  const double cx = 0.5 * (bbox.min_x + bbox.max_x), cz = 0.5 * (bbox.min_z + bbox.max_z);
-  const MetricScale metric = terrain.frame ? terrain.frame->ScaleAt(cx, cz) : MetricScale{};
-  if (auto it = params.find("height"); it != params.end()) {
-    if (auto e = ParseInt("height", it->second, 1, kMaxSide, &height)) return ErrorResponse(*e);
-  } else {
-    const double aspect = ((bbox.max_z - bbox.min_z) * metric.z) / ((bbox.max_x - bbox.min_x) * metric.x);
-    height = std::clamp<int64_t>(int64_t(std::lround(double(width) * aspect)), 1, kMaxSide);
-  }
-  bool color = false;
-  if (auto it = params.find("color"); it != params.end()) {
-    if (it->second != "gray" && it->second != "elevation") {
-      return Error(ErrorCode::kInvalidParameter, "color must be gray or elevation, got " + JsonQuote(it->second));
-    }
-    color = it->second == "elevation";
-  }
-  double azimuth = 315, altitude = 45;
-  if (auto it = params.find("azimuth"); it != params.end()) {
-    if (auto e = ParseNumber("azimuth", it->second, &azimuth)) return ErrorResponse(*e);
-  }
-  if (auto it = params.find("altitude"); it != params.end()) {
-    if (auto e = ParseNumber("altitude", it->second, &altitude)) return ErrorResponse(*e);
-    if (altitude < 0 || altitude > 90) {
-      return Error(ErrorCode::kInvalidParameter, "altitude must be from 0 to 90 degrees");
-    }
-  }
-  const int64_t pixels = width * height;
-  if (pixels > int64_t(config.max_points)) {
-    return Error(ErrorCode::kTooManyPoints, "a " + std::to_string(width) + " x " + std::to_string(height) +
-                                                " image is " + std::to_string(pixels) +
-                                                " pixels, more than this server's limit of " +
-                                                std::to_string(config.max_points) + " (--max-points)");
-  }
-
-  // Heights at the pixel centres plus a one-pixel border, for the gradient.
-  const int64_t gw = width + 2, gh = height + 2;
-  const double px = (bbox.max_x - bbox.min_x) / double(width), pz = (bbox.max_z - bbox.min_z) / double(height);
-  std::vector<Point2> points(size_t(gw * gh));
-  for (int64_t r = 0; r < gh; ++r) {
-    const double z = bbox.max_z - (double(r - 1) + 0.5) * pz;
-    for (int64_t c = 0; c < gw; ++c) points[size_t(r * gw + c)] = {bbox.min_x + (double(c - 1) + 0.5) * px, z};
-  }
-  std::vector<double> h(points.size());
-  surface.Heights(points, h);
-
-  const double az = azimuth * M_PI / 180, alt = altitude * M_PI / 180;
-  const double light[3] = {std::sin(az) * std::cos(alt), std::sin(alt), std::cos(az) * std::cos(alt)};
-  const double hmin = surface.min_height(), hmax = surface.max_height();
-  const double hspan = std::isfinite(hmax - hmin) && hmax > hmin ? hmax - hmin : 1.0;
-  const double dx_m = px * metric.x, dz_m = pz * metric.z;
-  std::vector<uint8_t> rgba(size_t(pixels) * 4, 0);
-  for (int64_t r = 0; r < height; ++r) {
-    for (int64_t c = 0; c < width; ++c) {
-      const size_t g = size_t((r + 1) * gw + (c + 1));
-      const double h0 = h[g];
-      if (!std::isfinite(h0)) continue;  // outside the terrain or a hole: transparent
-      // Central differences, one-sided next to missing neighbours.
-      auto slope = [&](double minus, double plus, double step) {
-        if (std::isfinite(minus) && std::isfinite(plus)) return (plus - minus) / (2 * step);
-        if (std::isfinite(plus)) return (plus - h0) / step;
-        if (std::isfinite(minus)) return (h0 - minus) / step;
-        return 0.0;
-      };
-      const double dhdx = slope(h[g - 1], h[g + 1], dx_m);
-      // Rows run south: the row above (g - gw) is north, +z.
-      const double dhdz = slope(h[g + size_t(gw)], h[g - size_t(gw)], dz_m);
-      const double nx = -dhdx, ny = 1, nz = -dhdz;
-      const double len = std::sqrt(nx * nx + ny * ny + nz * nz);
-      const double shade = std::max(0.0, (nx * light[0] + ny * light[1] + nz * light[2]) / len);
-      uint8_t* out = &rgba[size_t(r * width + c) * 4];
-      if (color) {
-        double rgb[3];
-        Tint((h0 - hmin) / hspan, rgb);
-        const double k = 0.3 + 0.7 * shade;
-        for (int i = 0; i < 3; ++i) out[i] = uint8_t(std::clamp(std::lround(rgb[i] * k), 0L, 255L));
-      } else {
-        const uint8_t v = uint8_t(std::clamp(std::lround(255 * shade), 0L, 255L));
-        out[0] = out[1] = out[2] = v;
-      }
-      out[3] = 255;
-    }
-  }
-
-  std::vector<unsigned char> png;
-  OIIO::Filesystem::IOVecOutput proxy(png);
-  auto writer = OIIO::ImageOutput::create("png");
-  if (!writer) return Error(ErrorCode::kInternal, "OpenImageIO has no PNG writer: " + OIIO::geterror());
-  OIIO::ImageSpec spec(int(width), int(height), 4, OIIO::TypeDesc::UINT8);
-  spec.attribute("oiio:UnassociatedAlpha", 1);  // our alpha is straight, as PNG's is
-  spec.attribute("png:compressionLevel", 3);
-  if (!writer->set_ioproxy(&proxy) || !writer->open("hillshade.png", spec) ||
-      !writer->write_image(OIIO::TypeDesc::UINT8, rgba.data()) || !writer->close()) {
-    return Error(ErrorCode::kInternal, "the PNG could not be written: " + writer->geterror());
-  }
+  HillshadeRequest q;
+  if (auto e = ParseHillshadeRequest(terrain, request, config, &q)) return ErrorResponse(*e);
+  const int width = int(q.width), height = int(q.height);  // at most 16384 each
+  const std::vector<uint8_t> rgba = ShadeRelief(terrain.surface, q.bbox, width, height, q.light, q.metric, q.tint);
   ApiResponse r;
+  if (auto e = EncodePng(rgba, width, height, &r.body)) return ErrorResponse(*e);
   r.content_type = "image/png";
-  r.body.assign(reinterpret_cast<const char*>(png.data()), png.size());
-  r.points = size_t(pixels);
+  r.points = size_t(q.width * q.height);
   return r;
 }
 

@@ -12,6 +12,7 @@ add_library(terrain_core STATIC
   geo_profile.cc
   interpolation.cc
   mesh_export.cc
+  hillshade.cc
 )
 add_library(terrain::core ALIAS terrain_core)
 target_include_directories(terrain_core PUBLIC ${PROJECT_SOURCE_DIR}/server)

@@ -15,3 +15,4 @@ add_terrain_test(surface_invalid_test SOURCES surface_invalid_test.cc LIBS terra
 add_terrain_test(surface_create_test SOURCES surface_create_test.cc LIBS terrain_mesh_oracle)
 add_terrain_test(surface_batch_test SOURCES surface_batch_test.cc LIBS terrain_mesh_oracle Threads::Threads)
 add_terrain_test(surface_vector_test SOURCES surface_vector_test.cc LIBS terrain_mesh_oracle)
+add_terrain_test(hillshade_test SOURCES hillshade_test.cc LIBS terrain_mesh_oracle)
