@@ -81,51 +81,79 @@ json ParseObject(std::string_view body) {
   return doc;
 }
 
-void RejectUnknownFields(const json& object, std::initializer_list<std::string_view> known, const std::string& where) {
+// Where a value sits in the body, for error messages: "the body",
+// "the body.spacing", "objects[3]", "objects[3].radius", "rays[2].origin[1]",
+// "path[4][0]". Cheap to pass by value, and spelled out only when an error is
+// raised: a batch of a million objects builds no strings on its way to an
+// answer.
+struct Where {
+  const char* array = nullptr;  // the top-level array holding the value; nullptr: the body itself
+  size_t index = 0;             // which element of `array`
+  const char* key = nullptr;    // a field of that element (or of the body)
+  int component = -1;           // an element of the field (or of the element, when key is null)
+
+  Where Field(const char* k) const { return {array, index, k}; }
+  Where Component(int c) const { return {array, index, key, c}; }
+
+  std::string Text() const {
+    std::string s = array ? array : "the body";
+    if (array) s.append("[").append(std::to_string(index)).append("]");
+    if (key) s.append(".").append(key);
+    if (component >= 0) s.append("[").append(std::to_string(component)).append("]");
+    return s;
+  }
+};
+
+constexpr Where kTheBody{};
+
+[[noreturn]] void Invalid(const Where& where, std::string_view rest) { Invalid(where.Text() + std::string(rest)); }
+[[noreturn]] void Missing(const Where& where, std::string_view rest) { Missing(where.Text() + std::string(rest)); }
+
+void RejectUnknownFields(const json& object, std::initializer_list<std::string_view> known, Where where) {
   for (const auto& [key, value] : object.items()) {
     bool ok = false;
     for (std::string_view k : known) ok = ok || key == k;
     if (!ok) {
       std::string list;
       for (std::string_view k : known) list += (list.empty() ? "" : ", ") + std::string(k);
-      Invalid("unknown field " + JsonQuote(key) + " in " + where + "; expected " + list);
+      Invalid("unknown field " + JsonQuote(key) + " in " + where.Text() + "; expected " + list);
     }
   }
 }
 
-double Number(const json& v, const std::string& where) {
-  if (!v.is_number()) Invalid(where + " must be a number, got " + std::string(v.type_name()));
+double Number(const json& v, Where where) {
+  if (!v.is_number()) Invalid(where, " must be a number, got " + std::string(v.type_name()));
   const double d = v.get<double>();
-  if (!std::isfinite(d)) Invalid(where + " must be a finite number");
+  if (!std::isfinite(d)) Invalid(where, " must be a finite number");
   return d;
 }
 
-std::optional<double> OptionalNumber(const json& object, const char* key, const std::string& where) {
+std::optional<double> OptionalNumber(const json& object, const char* key, Where where) {
   const auto it = object.find(key);
   if (it == object.end() || it->is_null()) return std::nullopt;
-  return Number(*it, where + "." + key);
+  return Number(*it, where.Field(key));
 }
 
-const json& Array(const json& object, const char* key, const std::string& where) {
-  const auto it = object.find(key);
-  if (it == object.end()) Missing(where + " needs a \"" + key + "\" array");
-  // "objects must be ..." at the top level, "objects[3].origin must be ..." below it.
-  const std::string name = where == "the body" ? std::string(key) : where + "." + key;
-  if (!it->is_array()) Invalid(name + " must be an array, got " + std::string(it->type_name()));
+// body[key], which must be an array.
+const json& BodyArray(const json& body, const char* key) {
+  const auto it = body.find(key);
+  if (it == body.end()) Missing(std::string("the body needs a \"") + key + "\" array");
+  if (!it->is_array()) Invalid(std::string(key) + " must be an array, got " + std::string(it->type_name()));
   return *it;
 }
 
-std::array<double, 3> Vec3Field(const json& object, const char* key, const std::string& where) {
+std::array<double, 3> Vec3Field(const json& object, const char* key, Where where) {
   const auto it = object.find(key);
-  if (it == object.end()) Missing(where + " needs \"" + key + "\": [x, y, z]");
-  if (!it->is_array() || it->size() != 3) Invalid(where + "." + key + " must be [x, y, z]");
-  return {Number((*it)[0], where + "." + key + "[0]"), Number((*it)[1], where + "." + key + "[1]"),
-          Number((*it)[2], where + "." + key + "[2]")};
+  if (it == object.end()) Missing(where, std::string(" needs \"") + key + "\": [x, y, z]");
+  const Where field = where.Field(key);
+  if (!it->is_array() || it->size() != 3) Invalid(field, " must be [x, y, z]");
+  return {Number((*it)[0], field.Component(0)), Number((*it)[1], field.Component(1)),
+          Number((*it)[2], field.Component(2))};
 }
 
-Point2 PathPoint(const json& v, const std::string& where) {
-  if (!v.is_array() || v.size() != 2) Invalid(where + " must be [x, z]");
-  return {Number(v[0], where + "[0]"), Number(v[1], where + "[1]")};
+Point2 PathPoint(const json& v, Where where) {
+  if (!v.is_array() || v.size() != 2) Invalid(where, " must be [x, z]");
+  return {Number(v[0], where.Component(0)), Number(v[1], where.Component(1))};
 }
 
 void CheckCount(size_t n, const ServiceConfig& config, const char* what) {
@@ -171,7 +199,7 @@ ApiResponse Json(std::string body, size_t points) {
 }
 
 void ReadSpacingOrSamples(const json& body, const ServiceConfig& config, double* spacing_out, int64_t* samples_out) {
-  const auto spacing = OptionalNumber(body, "spacing", "the body");
+  const auto spacing = OptionalNumber(body, "spacing", kTheBody);
   const auto samples = body.find("samples");
   const bool has_samples = samples != body.end() && !samples->is_null();
   if (spacing && has_samples) Invalid("give \"spacing\" or \"samples\", not both");
@@ -238,11 +266,11 @@ ApiResponse GeodesicProfileAnswer(const Terrain& terrain, const json& body, cons
   std::vector<LatLon> path(path_json.size());
   for (size_t i = 0; i < path.size(); ++i) {
     const json& v = path_json[i];
-    const std::string where = "path[" + std::to_string(i) + "]";
-    if (!v.is_object()) Invalid(where + " must be {\"lat\": .., \"lon\": ..} like the first point");
+    const Where where{"path", i};
+    if (!v.is_object()) Invalid(where, " must be {\"lat\": .., \"lon\": ..} like the first point");
     RejectUnknownFields(v, {"lat", "lon"}, where);
     const auto lat = OptionalNumber(v, "lat", where), lon = OptionalNumber(v, "lon", where);
-    if (!lat || !lon) Missing(where + " needs \"lat\" and \"lon\"");
+    if (!lat || !lon) Missing(where, " needs \"lat\" and \"lon\"");
     path[i] = {*lat, *lon};
   }
   if (const auto e = body.find("exact"); e != body.end() && e->is_boolean() && e->get<bool>()) {
@@ -261,122 +289,231 @@ ApiResponse GeodesicProfileAnswer(const Terrain& terrain, const json& body, cons
   return Json(std::move(out), result->size());
 }
 
+// The body of a batch route: {"<key>": [...]} and nothing else, with at most
+// --max-points elements.
+const json& BatchArray(const json& body, const char* key, const ServiceConfig& config) {
+  RejectUnknownFields(body, {key}, kTheBody);
+  const json& array = BodyArray(body, key);
+  CheckCount(array.size(), config, key);
+  return array;
+}
+
+// x and z, or lat and lon on a geo-referenced terrain; then the map scale
+// there.
+void ReadPlacementPosition(const json& o, Where where, const Terrain& terrain, PlacementRequest& r) {
+  const auto x = OptionalNumber(o, "x", where), z = OptionalNumber(o, "z", where);
+  const auto lat = OptionalNumber(o, "lat", where), lon = OptionalNumber(o, "lon", where);
+  if ((x || z) && (lat || lon)) Invalid(where, " gives x/z and lat/lon; give one pair");
+  if (lat || lon) {
+    if (!lat || !lon) Missing(where, " needs both \"lat\" and \"lon\"");
+    if (!terrain.frame) Invalid("terrain " + JsonQuote(terrain.name) + " is not geo-referenced; give x and z");
+    if (!terrain.frame->ToLocal(*lat, *lon, &r.x, &r.z)) r.x = r.z = 1e300;  // far off: out of bounds
+  } else {
+    if (!x || !z) {
+      Missing(where, std::string(" needs \"x\" and \"z\"") + (terrain.frame ? " (or \"lat\" and \"lon\")" : ""));
+    }
+    r.x = *x;
+    r.z = *z;
+  }
+  if (terrain.frame) r.scale = terrain.frame->ScaleAt(r.x, r.z);
+}
+
+// "align": "up" (the default) or "normal".
+bool ReadAlignToNormal(const json& o, Where where) {
+  const auto a = o.find("align");
+  if (a == o.end() || a->is_null()) return false;
+  if (!a->is_string() || (*a != "up" && *a != "normal")) {
+    const std::string got = a->is_string() ? JsonQuote(a->get<std::string>()) : std::string("a ") + a->type_name();
+    Invalid(where.Field("align"), " must be \"up\" or \"normal\", got " + got);
+  }
+  return *a == "normal";
+}
+
+PlacementRequest ParsePlacement(const json& o, Where where, const Terrain& terrain) {
+  if (!o.is_object()) Invalid(where, " must be an object like {\"x\": .., \"z\": ..}");
+  RejectUnknownFields(o, {"id", "x", "z", "lat", "lon", "offset", "align", "radius", "max_slope_deg"}, where);
+  PlacementRequest r;
+  ReadPlacementPosition(o, where, terrain, r);
+  r.offset = OptionalNumber(o, "offset", where).value_or(0.0);
+  r.radius = OptionalNumber(o, "radius", where).value_or(0.0);
+  if (r.radius < 0) Invalid(where.Field("radius"), " must be >= 0");
+  r.max_slope_deg = OptionalNumber(o, "max_slope_deg", where).value_or(90.0);
+  if (r.max_slope_deg < 0 || r.max_slope_deg > 90) Invalid(where.Field("max_slope_deg"), " must be from 0 to 90");
+  r.align_to_normal = ReadAlignToNormal(o, where);
+  return r;
+}
+
+std::vector<PlacementRequest> ParsePlacements(const json& objects, const Terrain& terrain) {
+  std::vector<PlacementRequest> requests(objects.size());
+  for (size_t i = 0; i < objects.size(); ++i) requests[i] = ParsePlacement(objects[i], Where{"objects", i}, terrain);
+  return requests;
+}
+
+[[noreturn]] void DiscTooLarge(size_t i) {
+  Invalid(Where{"objects", i}.Field("radius"),
+          " covers more than " + std::to_string(kMaxDiscCells) + " cells; use a smaller radius");
+}
+
+// Discs are checked one by one (kDiscTooLarge); many large ones together
+// would still hold the cores for minutes. The total is checked first, then
+// the first disc too large on its own; both before any placement runs.
+void CheckDiscBudget(const Surface& surface, const std::vector<PlacementRequest>& requests) {
+  int64_t disc_cells = 0;
+  std::optional<size_t> first_too_large;
+  for (size_t i = 0; i < requests.size(); ++i) {
+    const PlacementRequest& r = requests[i];
+    const int64_t cells = DiscCells(surface, r.x, r.z, r.radius, r.scale);
+    if (cells > kMaxDiscCells && !first_too_large) first_too_large = i;
+    disc_cells += cells > kMaxDiscCells ? 0 : cells;  // refused on its own, below
+  }
+  if (disc_cells > kMaxRequestDiscCells) {
+    throw BodyError{{ErrorCode::kTooManyPoints,
+                     "the discs of this request cover " + std::to_string(disc_cells) + " cells in all, more than the " +
+                         std::to_string(kMaxRequestDiscCells) +
+                         " one request may; send the objects with large radii in smaller requests"}};
+  }
+  if (first_too_large) DiscTooLarge(*first_too_large);
+}
+
+// {"id": <echoed>, "ok": false, "reason": ".."} or {"id", "ok": true,
+// "position", ("lat", "lon",) "normal", "slope_deg", "rotation"
+// (, "ground_min", "ground_max" for a disc)}.
+void AppendPlacement(std::string& out, const Placement& p, const json& object, const GeoFrame* frame,
+                     bool has_radius) {
+  out += "{\"id\":";
+  const auto id = object.find("id");
+  out += id == object.end() ? "null" : id->dump(-1, ' ', false, json::error_handler_t::replace);
+  if (p.status != PlacementStatus::kOk) {
+    out += ",\"ok\":false,\"reason\":\"";
+    out += PlacementStatusName(p.status);
+    out += "\"}";
+    return;
+  }
+  out += ",\"ok\":true,\"position\":";
+  AppendVec(out, p.position.data(), 3);
+  double lat, lon;
+  if (frame && frame->ToGeo(p.position[0], p.position[2], &lat, &lon)) {
+    out += ",\"lat\":";
+    AppendJsonNumber(out, lat);
+    out += ",\"lon\":";
+    AppendJsonNumber(out, lon);
+  }
+  out += ",\"normal\":";
+  AppendVec(out, p.normal.data(), 3);
+  out += ",\"slope_deg\":";
+  AppendJsonNumber(out, p.slope_deg);
+  out += ",\"rotation\":";
+  AppendVec(out, p.rotation.data(), 4);
+  if (has_radius) {
+    out += ",\"ground_min\":";
+    AppendJsonNumber(out, p.ground_min);
+    out += ",\"ground_max\":";
+    AppendJsonNumber(out, p.ground_max);
+  }
+  out += '}';
+}
+
+// {"placements": [...]}, one for each object, in order.
+std::string PlacementsAnswer(const json& objects, const std::vector<PlacementRequest>& requests,
+                             const std::vector<Placement>& placements, const GeoFrame* frame) {
+  std::string out;
+  out.reserve(64 + objects.size() * 200);
+  out += "{\"placements\":[";
+  for (size_t i = 0; i < placements.size(); ++i) {
+    if (placements[i].status == PlacementStatus::kDiscTooLarge) DiscTooLarge(i);  // CheckDiscBudget agrees; a guard
+    if (i) out += ',';
+    AppendPlacement(out, placements[i], objects[i], frame, requests[i].radius > 0);
+  }
+  out += "]}";
+  return out;
+}
+
+Ray ParseRay(const json& o, Where where) {
+  if (!o.is_object()) Invalid(where, " must be an object like {\"origin\": [x, y, z], \"direction\": [dx, dy, dz]}");
+  RejectUnknownFields(o, {"origin", "direction", "max_distance"}, where);
+  Ray ray;
+  ray.origin = Vec3Field(o, "origin", where);
+  ray.direction = Vec3Field(o, "direction", where);
+  const auto& d = ray.direction;
+  if (d[0] == 0 && d[1] == 0 && d[2] == 0) Invalid(where.Field("direction"), " must not be zero");
+  if (const auto m = OptionalNumber(o, "max_distance", where)) {
+    if (!(*m > 0)) Invalid(where.Field("max_distance"), " must be > 0");
+    ray.max_distance = *m;
+  }
+  return ray;
+}
+
+std::vector<Ray> ParseRays(const json& rays_json) {
+  std::vector<Ray> rays(rays_json.size());
+  for (size_t i = 0; i < rays.size(); ++i) rays[i] = ParseRay(rays_json[i], Where{"rays", i});
+  return rays;
+}
+
+// One ray walks at most the grid's rows + columns; a million of them on a
+// large terrain would hold the cores for minutes.
+void CheckRayBudget(const Surface& surface, const std::vector<Ray>& rays) {
+  double ray_cells = 0;
+  for (const Ray& ray : rays) ray_cells += RayCells(surface, ray);
+  if (ray_cells > kMaxRequestRayCells) {
+    char walked[32];
+    std::snprintf(walked, sizeof walked, "%.0f", ray_cells);
+    throw BodyError{{ErrorCode::kTooManyPoints,
+                     std::string("the rays of this request may cross ") + walked + " cells in all, more than the " +
+                         std::to_string(int64_t(kMaxRequestRayCells)) +
+                         " one request may; send fewer rays a request, or give them a max_distance"}};
+  }
+}
+
+// {"hit": false} or {"hit": true, "position", "distance", "normal"}.
+void AppendRayHit(std::string& out, const RayHit& h) {
+  if (!h.hit) {
+    out += "{\"hit\":false}";
+    return;
+  }
+  out += "{\"hit\":true,\"position\":";
+  AppendVec(out, h.position.data(), 3);
+  out += ",\"distance\":";
+  AppendJsonNumber(out, h.distance);
+  out += ",\"normal\":";
+  AppendVec(out, h.normal.data(), 3);
+  out += '}';
+}
+
+// {"hits": [...]}, one for each ray, in order.
+std::string HitsAnswer(const std::vector<RayHit>& hits) {
+  std::string out;
+  out.reserve(32 + hits.size() * 140);
+  out += "{\"hits\":[";
+  for (size_t i = 0; i < hits.size(); ++i) {
+    if (i) out += ',';
+    AppendRayHit(out, hits[i]);
+  }
+  out += "]}";
+  return out;
+}
+
 }  // namespace
 
 ApiResponse HandlePlace(const Terrain& terrain, const ApiRequest& request, const ServiceConfig& config) {
   return Guard(request, [&](const json& body) {
-    RejectUnknownFields(body, {"objects"}, "the body");
-    const json& objects = Array(body, "objects", "the body");
-    CheckCount(objects.size(), config, "objects");
-    std::vector<PlacementRequest> requests(objects.size());
-    for (size_t i = 0; i < objects.size(); ++i) {
-      const json& o = objects[i];
-      const std::string where = "objects[" + std::to_string(i) + "]";
-      if (!o.is_object()) Invalid(where + " must be an object like {\"x\": .., \"z\": ..}");
-      RejectUnknownFields(o, {"id", "x", "z", "lat", "lon", "offset", "align", "radius", "max_slope_deg"}, where);
-      PlacementRequest& r = requests[i];
-      const auto x = OptionalNumber(o, "x", where), z = OptionalNumber(o, "z", where);
-      const auto lat = OptionalNumber(o, "lat", where), lon = OptionalNumber(o, "lon", where);
-      if ((x || z) && (lat || lon)) Invalid(where + " gives x/z and lat/lon; give one pair");
-      if (lat || lon) {
-        if (!lat || !lon) Missing(where + " needs both \"lat\" and \"lon\"");
-        if (!terrain.frame) Invalid("terrain " + JsonQuote(terrain.name) + " is not geo-referenced; give x and z");
-        if (!terrain.frame->ToLocal(*lat, *lon, &r.x, &r.z)) r.x = r.z = 1e300;  // far off: out of bounds
-      } else {
-        if (!x || !z) Missing(where + " needs \"x\" and \"z\"" + (terrain.frame ? " (or \"lat\" and \"lon\")" : ""));
-        r.x = *x;
-        r.z = *z;
-      }
-      if (terrain.frame) r.scale = terrain.frame->ScaleAt(r.x, r.z);
-      r.offset = OptionalNumber(o, "offset", where).value_or(0.0);
-      r.radius = OptionalNumber(o, "radius", where).value_or(0.0);
-      if (r.radius < 0) Invalid(where + ".radius must be >= 0");
-      r.max_slope_deg = OptionalNumber(o, "max_slope_deg", where).value_or(90.0);
-      if (r.max_slope_deg < 0 || r.max_slope_deg > 90) Invalid(where + ".max_slope_deg must be from 0 to 90");
-      if (const auto a = o.find("align"); a != o.end() && !a->is_null()) {
-        if (!a->is_string() || (*a != "up" && *a != "normal")) {
-          Invalid(where + ".align must be \"up\" or \"normal\", got " +
-                  (a->is_string() ? JsonQuote(a->get<std::string>()) : std::string("a ") + a->type_name()));
-        }
-        r.align_to_normal = *a == "normal";
-      }
-    }
-    // Discs are checked one by one (kDiscTooLarge); many large ones together
-    // would still hold the cores for minutes.
-    int64_t disc_cells = 0;
-    std::optional<size_t> first_too_large;
-    for (size_t i = 0; i < requests.size(); ++i) {
-      const PlacementRequest& r = requests[i];
-      const int64_t cells = DiscCells(terrain.surface, r.x, r.z, r.radius, r.scale);
-      if (cells > kMaxDiscCells && !first_too_large) first_too_large = i;
-      disc_cells += cells > kMaxDiscCells ? 0 : cells;  // refused on its own, below
-    }
-    if (disc_cells > kMaxRequestDiscCells) {
-      throw BodyError{{ErrorCode::kTooManyPoints,
-                       "the discs of this request cover " + std::to_string(disc_cells) + " cells in all, more than the " +
-                           std::to_string(kMaxRequestDiscCells) +
-                           " one request may; send the objects with large radii in smaller requests"}};
-    }
-    const auto disc_too_large = [](size_t i) {
-      Invalid("objects[" + std::to_string(i) + "].radius covers more than " + std::to_string(kMaxDiscCells) +
-              " cells; use a smaller radius");
-    };
-    if (first_too_large) disc_too_large(*first_too_large);  // before any placement runs
-    std::string out;
-    out.reserve(64 + objects.size() * 200);
-    out += "{\"placements\":[";
+    const json& objects = BatchArray(body, "objects", config);
+    const std::vector<PlacementRequest> requests = ParsePlacements(objects, terrain);
+    CheckDiscBudget(terrain.surface, requests);
     std::vector<Placement> placements(requests.size());
     ParallelFor(requests.size(), [&](size_t i) { placements[i] = Place(terrain.surface, requests[i]); });
-    for (size_t i = 0; i < requests.size(); ++i) {
-      const Placement& p = placements[i];
-      if (p.status == PlacementStatus::kDiscTooLarge) disc_too_large(i);  // DiscCells above agrees; kept as a guard
-      if (i) out += ',';
-      out += "{\"id\":";
-      const auto id = objects[i].find("id");
-      out += id == objects[i].end() ? "null" : id->dump(-1, ' ', false, json::error_handler_t::replace);
-      if (p.status != PlacementStatus::kOk) {
-        out += ",\"ok\":false,\"reason\":\"";
-        out += PlacementStatusName(p.status);
-        out += "\"}";
-        continue;
-      }
-      out += ",\"ok\":true,\"position\":";
-      AppendVec(out, p.position.data(), 3);
-      double lat, lon;
-      if (terrain.frame && terrain.frame->ToGeo(p.position[0], p.position[2], &lat, &lon)) {
-        out += ",\"lat\":";
-        AppendJsonNumber(out, lat);
-        out += ",\"lon\":";
-        AppendJsonNumber(out, lon);
-      }
-      out += ",\"normal\":";
-      AppendVec(out, p.normal.data(), 3);
-      out += ",\"slope_deg\":";
-      AppendJsonNumber(out, p.slope_deg);
-      out += ",\"rotation\":";
-      AppendVec(out, p.rotation.data(), 4);
-      if (requests[i].radius > 0) {
-        out += ",\"ground_min\":";
-        AppendJsonNumber(out, p.ground_min);
-        out += ",\"ground_max\":";
-        AppendJsonNumber(out, p.ground_max);
-      }
-      out += '}';
-    }
-    out += "]}";
-    return Json(std::move(out), requests.size());
+    return Json(PlacementsAnswer(objects, requests, placements, terrain.frame.get()), requests.size());
   });
 }
 
 ApiResponse HandleProfile(const Terrain& terrain, const ApiRequest& request, const ServiceConfig& config) {
   return Guard(request, [&](const json& body) {
-    RejectUnknownFields(body, {"path", "spacing", "samples", "exact"}, "the body");
-    const json& path_json = Array(body, "path", "the body");
+    RejectUnknownFields(body, {"path", "spacing", "samples", "exact"}, kTheBody);
+    const json& path_json = BodyArray(body, "path");
     if (path_json.size() < 2) Invalid("path needs at least 2 points");
     CheckCount(path_json.size(), config, "path points");
     if (path_json[0].is_object()) return GeodesicProfileAnswer(terrain, body, path_json, config);
     std::vector<Point2> path(path_json.size());
-    for (size_t i = 0; i < path.size(); ++i) path[i] = PathPoint(path_json[i], "path[" + std::to_string(i) + "]");
+    for (size_t i = 0; i < path.size(); ++i) path[i] = PathPoint(path_json[i], Where{"path", i});
     ProfileRequest r;
     r.path = path;
     r.max_samples = config.max_points;
@@ -396,58 +533,11 @@ ApiResponse HandleProfile(const Terrain& terrain, const ApiRequest& request, con
 
 ApiResponse HandleRaycast(const Terrain& terrain, const ApiRequest& request, const ServiceConfig& config) {
   return Guard(request, [&](const json& body) {
-    RejectUnknownFields(body, {"rays"}, "the body");
-    const json& rays_json = Array(body, "rays", "the body");
-    CheckCount(rays_json.size(), config, "rays");
-    std::vector<Ray> rays(rays_json.size());
-    for (size_t i = 0; i < rays.size(); ++i) {
-      const json& o = rays_json[i];
-      const std::string where = "rays[" + std::to_string(i) + "]";
-      if (!o.is_object()) Invalid(where + " must be an object like {\"origin\": [x, y, z], \"direction\": [dx, dy, dz]}");
-      RejectUnknownFields(o, {"origin", "direction", "max_distance"}, where);
-      rays[i].origin = Vec3Field(o, "origin", where);
-      rays[i].direction = Vec3Field(o, "direction", where);
-      const auto& d = rays[i].direction;
-      if (d[0] == 0 && d[1] == 0 && d[2] == 0) Invalid(where + ".direction must not be zero");
-      if (const auto m = OptionalNumber(o, "max_distance", where)) {
-        if (!(*m > 0)) Invalid(where + ".max_distance must be > 0");
-        rays[i].max_distance = *m;
-      }
-    }
-    std::string out;
-    out.reserve(32 + rays.size() * 140);
-    out += "{\"hits\":[";
-    // One ray walks at most the grid's rows + columns; a million of them on
-    // a large terrain would hold the cores for minutes.
-    double ray_cells = 0;
-    for (const Ray& ray : rays) ray_cells += RayCells(terrain.surface, ray);
-    if (ray_cells > kMaxRequestRayCells) {
-      char walked[32];
-      std::snprintf(walked, sizeof walked, "%.0f", ray_cells);
-      throw BodyError{{ErrorCode::kTooManyPoints,
-                       std::string("the rays of this request may cross ") + walked + " cells in all, more than the " +
-                           std::to_string(int64_t(kMaxRequestRayCells)) +
-                           " one request may; send fewer rays a request, or give them a max_distance"}};
-    }
+    const std::vector<Ray> rays = ParseRays(BatchArray(body, "rays", config));
+    CheckRayBudget(terrain.surface, rays);
     std::vector<RayHit> hits(rays.size());
     ParallelFor(rays.size(), [&](size_t i) { hits[i] = CastRay(terrain.surface, rays[i], terrain.frame.get()); });
-    for (size_t i = 0; i < rays.size(); ++i) {
-      const RayHit& h = hits[i];
-      if (i) out += ',';
-      if (!h.hit) {
-        out += "{\"hit\":false}";
-        continue;
-      }
-      out += "{\"hit\":true,\"position\":";
-      AppendVec(out, h.position.data(), 3);
-      out += ",\"distance\":";
-      AppendJsonNumber(out, h.distance);
-      out += ",\"normal\":";
-      AppendVec(out, h.normal.data(), 3);
-      out += '}';
-    }
-    out += "]}";
-    return Json(std::move(out), rays.size());
+    return Json(HitsAnswer(hits), rays.size());
   });
 }
 
