@@ -11,17 +11,15 @@ namespace terrain {
 
 Result<std::vector<GeoProfileSample>> GeodesicProfile(const Surface& surface, const GeoFrame& frame,
                                                       const GeoProfileRequest& r) {
-  if (r.path.size() < 2) return InvalidArgument("a profile path needs at least 2 points");
-  for (const LatLon& p : r.path) {
-    if (!std::isfinite(p.lat_deg) || !std::isfinite(p.lon_deg) || std::fabs(p.lat_deg) > 90) {
-      return InvalidArgument("path points need a lat in [-90, 90] and a finite lon");
-    }
-  }
-  const bool by_spacing = r.spacing_m > 0 && std::isfinite(r.spacing_m);
-  const bool by_count = r.samples > 1;
-  if (by_spacing == by_count) {
-    return InvalidArgument("give either spacing (metres, > 0) or samples (a whole number >= 2)");
-  }
+  const Result<bool> valid = ValidateProfileRequest(
+      r.path,
+      [](const LatLon& p) {
+        return std::isfinite(p.lat_deg) && std::isfinite(p.lon_deg) && !(std::fabs(p.lat_deg) > 90);
+      },
+      "path points need a lat in [-90, 90] and a finite lon", r.spacing_m, r.samples,
+      "give either spacing (metres, > 0) or samples (a whole number >= 2)");
+  if (!valid.ok()) return valid.status();
+  const bool by_spacing = *valid, by_count = !by_spacing;
   const GeographicLib::Geodesic& wgs84 = GeographicLib::Geodesic::WGS84();
   std::vector<GeographicLib::GeodesicLine> legs;
   std::vector<double> starts(r.path.size(), 0.0);

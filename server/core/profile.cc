@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 
 namespace terrain {
 namespace {
@@ -68,6 +69,133 @@ std::string FormatCount(double n) {
   return buf;
 }
 
+// The distance along the path at each of its vertices (0 at the first; not
+// finite for a path too long to measure).
+std::vector<double> CumulativeDistances(std::span<const Point2> path) {
+  std::vector<double> starts(path.size());
+  for (size_t i = 1; i < path.size(); ++i) {
+    starts[i] = starts[i - 1] + std::hypot(path[i].x - path[i - 1].x, path[i].z - path[i - 1].z);
+  }
+  return starts;
+}
+
+// Appends the evenly spaced samples `plan` gives over the path, whose vertex
+// distances are `starts`: one every plan.step, the last of a count of
+// `samples` (when `by_count`) exactly at the path's end.
+void AppendSpacedSamples(std::span<const Point2> path, std::span<const double> starts, const ProfileSpacing& plan,
+                         bool by_count, int64_t samples, std::vector<Sample>* out) {
+  const double total = starts.back();
+  size_t segment = 0;
+  auto at_distance = [&](double s) {
+    while (segment + 2 < path.size() && s > starts[segment + 1]) ++segment;
+    const double len = starts[segment + 1] - starts[segment];
+    const double u = len > 0 ? std::clamp((s - starts[segment]) / len, 0.0, 1.0) : 0.0;
+    const Point2 a = path[segment], b = path[segment + 1];
+    out->push_back({s, a.x + u * (b.x - a.x), a.z + u * (b.z - a.z), ProfileSampleKind::kSpaced});
+  };
+  for (int64_t k = 0; double(k) < plan.count; ++k) {
+    const double s = by_count && k == samples - 1 ? total : double(k) * plan.step;
+    if (s <= total) at_distance(s);
+  }
+}
+
+// Of the diagonal crossings in samples[first..], keeps (in order) only those
+// on the diagonal their cell is split by: B-C (s + t = 1) or A-D (s = t).
+void KeepSplittingDiagonals(const Surface& surface, size_t first, std::vector<Sample>* samples) {
+  const GridFrame& f = surface.spec().frame;
+  constexpr double kOnDiagonal = Surface::kBoundsEpsilonCells;
+  size_t keep = first;
+  for (size_t j = first; j < samples->size(); ++j) {
+    const Sample& sample = (*samples)[j];
+    const double c = (sample.x - f.origin_x) / f.spacing_x, d = (f.origin_z - sample.z) / f.spacing_z;
+    const int64_t col = int64_t(std::floor(c)), row = int64_t(std::floor(d));
+    if (col < 0 || row < 0 || col >= surface.cols() - 1 || row >= surface.rows() - 1) continue;
+    const double s = c - double(col), t = d - double(row);
+    const bool on_bc = std::fabs(s + t - 1.0) <= kOnDiagonal, on_ad = std::fabs(s - t) <= kOnDiagonal;
+    const bool bc = surface.CellUsesBCDiagonal(row, col);
+    if ((bc && on_bc) || (!bc && on_ad)) (*samples)[keep++] = sample;
+  }
+  samples->resize(keep);
+}
+
+// Appends, for each segment, the points strictly inside it where it crosses a
+// cell edge or the diagonal its cell is split by (of the segment's part on
+// the grid). ResourceExhausted once the samples would pass `max_samples`.
+Status AppendCellEdgeCrossings(const Surface& surface, std::span<const Point2> path, std::span<const double> starts,
+                               size_t max_samples, std::vector<Sample>* samples) {
+  const GridFrame& f = surface.spec().frame;
+  const double max_c = double(surface.cols() - 1), max_d = double(surface.rows() - 1);
+  for (size_t i = 0; i + 1 < path.size(); ++i) {
+    const Point2 a = path[i], b = path[i + 1];
+    const double c0 = (a.x - f.origin_x) / f.spacing_x, d0 = (f.origin_z - a.z) / f.spacing_z;
+    const double dc = (b.x - a.x) / f.spacing_x, dd = -(b.z - a.z) / f.spacing_z;
+    const double len = starts[i + 1] - starts[i];
+    auto emit = [&](double u) {
+      samples->push_back(
+          {starts[i] + u * len, a.x + u * (b.x - a.x), a.z + u * (b.z - a.z), ProfileSampleKind::kCellEdge});
+    };
+    double u_lo, u_hi;
+    if (!ClipToGrid(c0, d0, dc, dd, max_c, max_d, &u_lo, &u_hi)) continue;
+    // Each family may add what the limit leaves, so a request past it
+    // fails before it fills memory.
+    auto crossings = [&](double a, double b) {
+      const size_t left = max_samples > samples->size() ? max_samples - samples->size() : 0;
+      return Crossings(c0, d0, dc, dd, a, b, u_lo, u_hi, max_c, max_d, left, emit);
+    };
+    // Column lines, row lines, then the diagonals: B-C lies on
+    // c + d = col + row + 1, A-D on c - d = col - row; a diagonal crossing
+    // is kept only in a cell split that way.
+    bool bounded = crossings(1, 0) && crossings(0, 1);
+    const size_t first_diagonal = samples->size();
+    bounded = bounded && crossings(1, 1) && crossings(1, -1);
+    if (!bounded) {
+      return ResourceExhausted("the exact profile crosses more than " + std::to_string(max_samples) +
+                               " cell edges; shorten the path");
+    }
+    KeepSplittingDiagonals(surface, first_diagonal, samples);
+  }
+  return Status::Ok();
+}
+
+// The samples in order of distance, coincident ones merged into one (a
+// vertex outranks the others); heights are left 0.
+std::vector<ProfileSample> MergeCoincident(std::vector<Sample> samples) {
+  std::stable_sort(samples.begin(), samples.end(), [](const Sample& a, const Sample& b) { return a.distance < b.distance; });
+  std::vector<ProfileSample> out;
+  out.reserve(samples.size());
+  for (const Sample& s : samples) {
+    // Coincident within rounding of distances and coordinates this large
+    // (not of the whole path's length: a short first segment of a long path
+    // is not rounding; a crossing's position carries its coordinates').
+    const double scale = std::max({1.0, s.distance, std::fabs(s.x), std::fabs(s.z)});
+    if (!out.empty() && std::fabs(out.back().distance - s.distance) <= 1e-12 * scale) {
+      if (s.kind == ProfileSampleKind::kVertex) {
+        out.back().kind = s.kind;
+        out.back().x = s.x;
+        out.back().z = s.z;
+      }
+      continue;
+    }
+    out.push_back({s.x, s.z, s.distance, 0, s.kind});
+  }
+  return out;
+}
+
+// Fills in every sample's height: batches of the batch kernel (the vector one
+// where it runs), not a query a sample; chunks on the stack, so no buffer the
+// size of the answer.
+void FillHeights(const Surface& surface, std::vector<ProfileSample>* out) {
+  constexpr size_t kChunk = 512;
+  Point2 points[kChunk];
+  double heights[kChunk];
+  for (size_t base = 0; base < out->size(); base += kChunk) {
+    const size_t n = std::min(kChunk, out->size() - base);
+    for (size_t i = 0; i < n; ++i) points[i] = {(*out)[base + i].x, (*out)[base + i].z};
+    surface.Heights({points, n}, {heights, n});
+    for (size_t i = 0; i < n; ++i) (*out)[base + i].height = heights[i];
+  }
+}
+
 }  // namespace
 
 Result<ProfileSpacing> PlanProfileSpacing(double total, bool by_spacing, double spacing, int64_t samples,
@@ -85,120 +213,35 @@ Result<ProfileSpacing> PlanProfileSpacing(double total, bool by_spacing, double 
 }
 
 Result<std::vector<ProfileSample>> Profile(const Surface& surface, const ProfileRequest& r) {
-  if (r.path.size() < 2) return InvalidArgument("a profile path needs at least 2 points");
-  for (const Point2& p : r.path) {
-    if (!std::isfinite(p.x) || !std::isfinite(p.z)) return InvalidArgument("path coordinates must be finite numbers");
-  }
-  const bool by_spacing = r.spacing > 0 && std::isfinite(r.spacing);
-  const bool by_count = r.samples > 1;
-  if (by_spacing == by_count) {
-    return InvalidArgument("give either spacing (a finite number > 0) or samples (a whole number >= 2)");
-  }
-  std::vector<double> starts(r.path.size());  // distance at each vertex
-  for (size_t i = 1; i < r.path.size(); ++i) {
-    starts[i] = starts[i - 1] + std::hypot(r.path[i].x - r.path[i - 1].x, r.path[i].z - r.path[i - 1].z);
-  }
+  const Result<bool> by_spacing = ValidateProfileRequest(
+      r.path, [](const Point2& p) { return std::isfinite(p.x) && std::isfinite(p.z); },
+      "path coordinates must be finite numbers", r.spacing, r.samples,
+      "give either spacing (a finite number > 0) or samples (a whole number >= 2)");
+  if (!by_spacing.ok()) return by_spacing.status();
+  const std::vector<double> starts = CumulativeDistances(r.path);
   const double total = starts.back();
   if (!std::isfinite(total)) return InvalidArgument("the path is too long to measure");
   // The exact limit applies to the merged answer below.
   const Result<ProfileSpacing> plan =
-      PlanProfileSpacing(total, by_spacing, r.spacing, r.samples, r.path.size(), r.max_samples);
+      PlanProfileSpacing(total, *by_spacing, r.spacing, r.samples, r.path.size(), r.max_samples);
   if (!plan.ok()) return plan.status();
-  const double step = plan->step, spaced = plan->count;
 
-  std::vector<Sample> samples;
-  samples.reserve(size_t(spaced) + r.path.size());
-  const GridFrame& f = surface.spec().frame;
-  size_t segment = 0;
-  auto at_distance = [&](double s, ProfileSampleKind kind) {
-    while (segment + 2 < r.path.size() && s > starts[segment + 1]) ++segment;
-    const double len = starts[segment + 1] - starts[segment];
-    const double u = len > 0 ? std::clamp((s - starts[segment]) / len, 0.0, 1.0) : 0.0;
-    const Point2 a = r.path[segment], b = r.path[segment + 1];
-    samples.push_back({s, a.x + u * (b.x - a.x), a.z + u * (b.z - a.z), kind});
-  };
-  for (int64_t k = 0; double(k) < spaced; ++k) {
-    const double s = by_count && k == r.samples - 1 ? total : double(k) * step;
-    if (s <= total) at_distance(s, ProfileSampleKind::kSpaced);
+  std::vector<Sample> candidates;  // every sample before merging
+  candidates.reserve(size_t(plan->count) + r.path.size());
+  AppendSpacedSamples(r.path, starts, *plan, !*by_spacing, r.samples, &candidates);
+  for (size_t i = 0; i < r.path.size(); ++i) {
+    candidates.push_back({starts[i], r.path[i].x, r.path[i].z, ProfileSampleKind::kVertex});
   }
-  for (size_t i = 0; i < r.path.size(); ++i) samples.push_back({starts[i], r.path[i].x, r.path[i].z, ProfileSampleKind::kVertex});
-
   if (r.exact) {
-    for (size_t i = 0; i + 1 < r.path.size(); ++i) {
-      const Point2 a = r.path[i], b = r.path[i + 1];
-      const double c0 = (a.x - f.origin_x) / f.spacing_x, d0 = (f.origin_z - a.z) / f.spacing_z;
-      const double dc = (b.x - a.x) / f.spacing_x, dd = -(b.z - a.z) / f.spacing_z;
-      const double len = starts[i + 1] - starts[i];
-      auto emit = [&](double u) {
-        samples.push_back({starts[i] + u * len, a.x + u * (b.x - a.x), a.z + u * (b.z - a.z), ProfileSampleKind::kCellEdge});
-      };
-      double u_lo, u_hi;
-      if (!ClipToGrid(c0, d0, dc, dd, double(surface.cols() - 1), double(surface.rows() - 1), &u_lo, &u_hi)) continue;
-      // Each family may add what the limit leaves, so a request past it
-      // fails before it fills memory.
-      auto crossings = [&](double a, double b) {
-        const size_t left = r.max_samples > samples.size() ? r.max_samples - samples.size() : 0;
-        return Crossings(c0, d0, dc, dd, a, b, u_lo, u_hi, double(surface.cols() - 1), double(surface.rows() - 1),
-                         left, emit);
-      };
-      // Column lines, row lines, then the diagonals: B-C lies on
-      // c + d = col + row + 1, A-D on c - d = col - row; a diagonal crossing
-      // is kept only in a cell split that way.
-      bool bounded = crossings(1, 0) && crossings(0, 1);
-      const size_t first_diagonal = samples.size();
-      bounded = bounded && crossings(1, 1) && crossings(1, -1);
-      if (!bounded) {
-        return ResourceExhausted("the exact profile crosses more than " + std::to_string(r.max_samples) +
-                               " cell edges; shorten the path");
-      }
-      size_t keep = first_diagonal;
-      for (size_t j = first_diagonal; j < samples.size(); ++j) {
-        const double c = (samples[j].x - f.origin_x) / f.spacing_x, d = (f.origin_z - samples[j].z) / f.spacing_z;
-        const int64_t col = int64_t(std::floor(c)), row = int64_t(std::floor(d));
-        if (col < 0 || row < 0 || col >= surface.cols() - 1 || row >= surface.rows() - 1) continue;
-        const double s = c - double(col), t = d - double(row);
-        const bool on_bc = std::fabs(s + t - 1.0) < 1e-9, on_ad = std::fabs(s - t) < 1e-9;
-        const bool bc = surface.CellUsesBCDiagonal(row, col);
-        if ((bc && on_bc) || (!bc && on_ad)) samples[keep++] = samples[j];
-      }
-      samples.resize(keep);
-    }
+    TERRAIN_RETURN_IF_ERROR(AppendCellEdgeCrossings(surface, r.path, starts, r.max_samples, &candidates));
   }
 
-  std::stable_sort(samples.begin(), samples.end(), [](const Sample& a, const Sample& b) { return a.distance < b.distance; });
-  std::vector<ProfileSample> out;
-  out.reserve(samples.size());
-  for (const Sample& s : samples) {
-    // Coincident within rounding of distances and coordinates this large
-    // (not of the whole path's length: a short first segment of a long path
-    // is not rounding; a crossing's position carries its coordinates').
-    const double scale = std::max({1.0, s.distance, std::fabs(s.x), std::fabs(s.z)});
-    if (!out.empty() && std::fabs(out.back().distance - s.distance) <= 1e-12 * scale) {
-      // Merge coincident samples; a vertex outranks the others.
-      if (s.kind == ProfileSampleKind::kVertex) {
-        out.back().kind = s.kind;
-        out.back().x = s.x;
-        out.back().z = s.z;
-      }
-      continue;
-    }
-    out.push_back({s.x, s.z, s.distance, 0, s.kind});
-  }
+  std::vector<ProfileSample> out = MergeCoincident(std::move(candidates));
   if (out.size() > r.max_samples) {
     return ResourceExhausted("the profile has " + std::to_string(out.size()) + " samples, more than the limit of " +
                              std::to_string(r.max_samples) + "; use a larger spacing or fewer samples");
   }
-  // Batches of the batch kernel (the vector one where it runs), not a query
-  // a sample; chunks on the stack, so no buffer the size of the answer.
-  constexpr size_t kChunk = 512;
-  Point2 points[kChunk];
-  double heights[kChunk];
-  for (size_t base = 0; base < out.size(); base += kChunk) {
-    const size_t n = std::min(kChunk, out.size() - base);
-    for (size_t i = 0; i < n; ++i) points[i] = {out[base + i].x, out[base + i].z};
-    surface.Heights({points, n}, {heights, n});
-    for (size_t i = 0; i < n; ++i) out[base + i].height = heights[i];
-  }
+  FillHeights(surface, &out);
   return out;
 }
 

@@ -11,6 +11,7 @@
 // Thread safety: pure functions of a const Surface.
 #pragma once
 
+#include <cmath>
 #include <span>
 #include <vector>
 
@@ -55,5 +56,24 @@ struct ProfileSpacing {
 // vertices may merge with samples, and the callers check the merged answer.
 Result<ProfileSpacing> PlanProfileSpacing(double total, bool by_spacing, double spacing, int64_t samples,
                                           size_t vertices, size_t max_samples);
+
+// The checks of a request shared by the local and the geodesic profile, in
+// this order, each failing with InvalidArgument: a path of at least 2
+// points; every point `valid` (else the message `invalid_point`); exactly one
+// of `spacing` (finite, > 0) and `samples` (> 1) given (else the message
+// `spacing_or_samples`). True when the samples are by spacing, false when
+// they are a count.
+template <typename Point, typename IsValidPoint>
+Result<bool> ValidateProfileRequest(std::span<const Point> path, IsValidPoint valid, const char* invalid_point,
+                                    double spacing, int64_t samples, const char* spacing_or_samples) {
+  if (path.size() < 2) return InvalidArgument("a profile path needs at least 2 points");
+  for (const Point& p : path) {
+    if (!valid(p)) return InvalidArgument(invalid_point);
+  }
+  const bool by_spacing = spacing > 0 && std::isfinite(spacing);
+  const bool by_count = samples > 1;
+  if (by_spacing == by_count) return InvalidArgument(spacing_or_samples);
+  return by_spacing;
+}
 
 }  // namespace terrain

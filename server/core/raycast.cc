@@ -102,6 +102,123 @@ Clip ClipRay(const Surface& surface, const Ray& ray, ClippedRay* r) {
   return Clip::kWalk;
 }
 
+// The cell walk (a 2-D DDA, Amanatides & Woo) along a clipped ray's ground
+// track, from where it enters the terrain's rectangle: the cell (row, col)
+// it is in, and the t at which it crosses the next column and row line.
+struct GridWalk {
+  int64_t row = 0, col = 0;
+  int64_t last_row = 0, last_col = 0;  // the grid's last row and column of cells
+  double c_in = 0, d_in = 0;           // the entry point in cell space, held onto the grid
+  int step_c = 0, step_d = 0;          // -1, 0 or 1: the way col and row go
+  double next_c = 0, next_d = 0;       // t at which the ray crosses the next column / row line
+  double delta_c = 0, delta_d = 0;     // t from one column / row line to the next
+  double t1 = 0;                       // where the clipped ray ends
+
+  void Start(const ClippedRay& r, const Surface& surface) {
+    last_row = surface.rows() - 2;
+    last_col = surface.cols() - 2;
+    t1 = r.t1;
+    const double max_c = double(surface.cols() - 1), max_d = double(surface.rows() - 1);
+    const double c_enter = r.c0 + r.t0 * r.dc, d_enter = r.d0 + r.t0 * r.dd;
+    c_in = std::clamp(c_enter, 0.0, max_c);
+    d_in = std::clamp(d_enter, 0.0, max_d);
+    col = std::min(int64_t(std::floor(c_in)), last_col);
+    row = std::min(int64_t(std::floor(d_in)), last_row);
+    step_c = r.dc > 0 ? 1 : (r.dc < 0 ? -1 : 0);
+    step_d = r.dd > 0 ? 1 : (r.dd < 0 ? -1 : 0);
+    next_c = step_c > 0 ? (double(col + 1) - r.c0) / r.dc : (step_c < 0 ? (double(col) - r.c0) / r.dc : kInf);
+    next_d = step_d > 0 ? (double(row + 1) - r.d0) / r.dd : (step_d < 0 ? (double(row) - r.d0) / r.dd : kInf);
+    delta_c = step_c ? 1.0 / std::fabs(r.dc) : kInf;
+    delta_d = step_d ? 1.0 / std::fabs(r.dd) : kInf;
+  }
+
+  // Steps into the next cell along the ground track; false once the walk
+  // has passed the clipped ray's end or left the grid.
+  bool Advance() {
+    double t_next;
+    if (next_c < next_d) {
+      t_next = next_c;
+      col += step_c;
+      next_c += delta_c;
+    } else {
+      t_next = next_d;
+      row += step_d;
+      next_d += delta_d;
+    }
+    return t_next <= t1 && !std::isinf(t_next) && col >= 0 && row >= 0 && col <= last_col && row <= last_row;
+  }
+};
+
+// The nearest hit found so far: t along the ray (its distance, the direction
+// being unit) and the face hit.
+struct FaceHit {
+  double t = kInf;
+  CellFace face{};
+  bool found() const { return !std::isinf(t); }
+};
+
+// Keeps in `best` the first hit on the drawn faces of cell (row, col), within
+// `max_distance`, if it is nearer than what `best` holds.
+inline void NearestFaceHit(const Surface& surface, const ClippedRay& r, double max_distance, int64_t row, int64_t col,
+                           FaceHit* best) {
+  CellFacePair faces;
+  if (!GetCellFaces(surface, row, col, &faces)) return;
+  const Vec3 rel{r.o.x - faces.anchor_x, r.o.y, r.o.z - faces.anchor_z};
+  for (const CellFace* face : {&faces.first, &faces.second}) {
+    if (!face->has_data) continue;
+    const double t = IntersectFace(*face, rel, r.dir);
+    if (t >= 0.0 && t <= max_distance && t < best->t) *best = {t, *face};
+  }
+}
+
+// The rows (or columns) of cells, of 0..last, a ground track at cell
+// coordinate v runs beside, written to out; returns how many. A track
+// `along` a grid line (within Height's tolerance) runs between two of them,
+// and the faces on both sides reach it; otherwise it is only the `walked` one.
+inline int CellsBesideGridLine(double v, bool along, int64_t walked, int64_t last, int64_t out[2]) {
+  const double line = std::round(v);
+  if (!along || !(std::fabs(v - line) <= Surface::kBoundsEpsilonCells)) {
+    out[0] = walked;
+    return 1;
+  }
+  int n = 0;
+  for (const double cell : {line - 1, line}) {
+    if (cell >= 0 && cell <= double(last)) out[n++] = int64_t(cell);
+  }
+  return n;
+}
+
+// For a ground track along a row and/or column line: keeps in `best` the
+// nearest hit in the cells beside the walked one across that line, where the
+// walked cell is a hole but the other side may still be drawn.
+inline void NearestFaceHitBesideGridLine(const Surface& surface, const ClippedRay& r, double max_distance,
+                                         const GridWalk& walk, bool along_row_line, bool along_col_line,
+                                         FaceHit* best) {
+  int64_t near_rows[2], near_cols[2];
+  const int n_rows = CellsBesideGridLine(walk.d_in, along_row_line, walk.row, walk.last_row, near_rows);
+  const int n_cols = CellsBesideGridLine(walk.c_in, along_col_line, walk.col, walk.last_col, near_cols);
+  for (int i = 0; i < n_rows; ++i) {
+    for (int j = 0; j < n_cols; ++j) {
+      if (near_rows[i] != walk.row || near_cols[j] != walk.col) {
+        NearestFaceHit(surface, r, max_distance, near_rows[i], near_cols[j], best);
+      }
+    }
+  }
+}
+
+// The answer for a ray that hits: where, how far, and the face's normal (in
+// metres at the hit when the terrain has a geo frame).
+RayHit MakeRayHit(const ClippedRay& r, const FaceHit& best, const GridFrame& f, const GeoFrame* geo) {
+  RayHit result;
+  const double t = best.t + 0.0;  // not -0: a ray from on the surface is 0 away
+  result.hit = true;
+  result.position = {r.o.x + t * r.dir.x, r.o.y + t * r.dir.y, r.o.z + t * r.dir.z};
+  result.distance = t;
+  result.normal =
+      FaceNormal(best.face, f, geo ? geo->ScaleAt(result.position[0], result.position[2]) : MetricScale{}).array();
+  return result;
+}
+
 }  // namespace
 
 double RayCells(const Surface& surface, const Ray& ray) {
@@ -115,100 +232,28 @@ double RayCells(const Surface& surface, const Ray& ray) {
 }
 
 RayHit CastRay(const Surface& surface, const Ray& ray, const GeoFrame* geo) {
-  RayHit result;
   ClippedRay r;
   switch (ClipRay(surface, ray, &r)) {
-    case Clip::kInvalid: result.status = QueryStatus::kInvalid; return result;
-    case Clip::kMiss: return result;
+    case Clip::kInvalid: {
+      RayHit invalid;
+      invalid.status = QueryStatus::kInvalid;
+      return invalid;
+    }
+    case Clip::kMiss: return RayHit{};
     case Clip::kWalk: break;
   }
-  const Vec3 o = r.o, dir = r.dir;
-  const GridFrame& f = surface.spec().frame;
-  const double c0 = r.c0, d0 = r.d0, dc = r.dc, dd = r.dd, t0 = r.t0, t1 = r.t1;
-  const double max_c = double(surface.cols() - 1), max_d = double(surface.rows() - 1);
-
-  // 2-D DDA from the clipped entry point.
-  const double c_enter = c0 + t0 * dc, d_enter = d0 + t0 * dd;
-  const double c_in = std::clamp(c_enter, 0.0, max_c);
-  const double d_in = std::clamp(d_enter, 0.0, max_d);
-  int64_t col = std::min(int64_t(std::floor(c_in)), surface.cols() - 2);
-  int64_t row = std::min(int64_t(std::floor(d_in)), surface.rows() - 2);
-  const int step_c = dc > 0 ? 1 : (dc < 0 ? -1 : 0);
-  const int step_d = dd > 0 ? 1 : (dd < 0 ? -1 : 0);
-  // t at which the ray crosses the next column / row line.
-  double next_c = step_c > 0 ? (double(col + 1) - c0) / dc : (step_c < 0 ? (double(col) - c0) / dc : kInf);
-  double next_d = step_d > 0 ? (double(row + 1) - d0) / dd : (step_d < 0 ? (double(row) - d0) / dd : kInf);
-  const double delta_c = step_c ? 1.0 / std::fabs(dc) : kInf;
-  const double delta_d = step_d ? 1.0 / std::fabs(dd) : kInf;
-
-  // The first hit in a cell, kept in `best` if nearer than what it holds.
-  struct Hit {
-    double t = kInf;
-    CellFace face{};
-  };
-  auto try_cell = [&](int64_t r, int64_t c, Hit* best) {
-    CellFacePair faces;
-    if (!GetCellFaces(surface, r, c, &faces)) return;
-    const Vec3 rel{o.x - faces.anchor_x, o.y, o.z - faces.anchor_z};
-    for (const CellFace* face : {&faces.first, &faces.second}) {
-      if (!face->has_data) continue;
-      const double t = IntersectFace(*face, rel, dir);
-      if (t >= 0.0 && t <= ray.max_distance && t < best->t) *best = {t, *face};
+  GridWalk walk;
+  walk.Start(r, surface);
+  const bool along_row_line = r.dd == 0.0, along_col_line = r.dc == 0.0;
+  do {
+    FaceHit best;
+    NearestFaceHit(surface, r, ray.max_distance, walk.row, walk.col, &best);
+    if (!best.found() && (along_row_line || along_col_line)) {
+      NearestFaceHitBesideGridLine(surface, r, ray.max_distance, walk, along_row_line, along_col_line, &best);
     }
-  };
-  // A ground track along a grid line (within Height's tolerance) runs between
-  // two rows or columns of cells, and the faces on both sides reach it: where
-  // the walked cell is a hole, the other side may still be drawn there.
-  auto lines_touched = [&](double v, bool along, int64_t walked, int64_t last, int64_t out[2]) {
-    const double line = std::round(v);
-    if (!along || !(std::fabs(v - line) <= Surface::kBoundsEpsilonCells)) {
-      out[0] = walked;
-      return 1;
-    }
-    int n = 0;
-    for (const double cell : {line - 1, line}) {
-      if (cell >= 0 && cell <= double(last)) out[n++] = int64_t(cell);
-    }
-    return n;
-  };
-  int64_t near_rows[2], near_cols[2];
-  const bool track_along_row_line = dd == 0.0, track_along_col_line = dc == 0.0;
-
-  while (true) {
-    Hit best;
-    try_cell(row, col, &best);
-    if (std::isinf(best.t) && (track_along_row_line || track_along_col_line)) {
-      const int n_rows = lines_touched(d_in, track_along_row_line, row, surface.rows() - 2, near_rows);
-      const int n_cols = lines_touched(c_in, track_along_col_line, col, surface.cols() - 2, near_cols);
-      for (int i = 0; i < n_rows; ++i) {
-        for (int j = 0; j < n_cols; ++j) {
-          if (near_rows[i] != row || near_cols[j] != col) try_cell(near_rows[i], near_cols[j], &best);
-        }
-      }
-    }
-    if (!std::isinf(best.t)) {
-      const double t = best.t + 0.0;  // not -0: a ray from on the surface is 0 away
-      result.hit = true;
-      result.position = {o.x + t * dir.x, o.y + t * dir.y, o.z + t * dir.z};
-      result.distance = t;
-      result.normal = FaceNormal(best.face, f, geo ? geo->ScaleAt(result.position[0], result.position[2])
-                                                   : MetricScale{}).array();
-      return result;
-    }
-    // Step into the next cell along the ground track.
-    double t_next;
-    if (next_c < next_d) {
-      t_next = next_c;
-      col += step_c;
-      next_c += delta_c;
-    } else {
-      t_next = next_d;
-      row += step_d;
-      next_d += delta_d;
-    }
-    if (!(t_next <= t1) || std::isinf(t_next) || col < 0 || row < 0 || col > surface.cols() - 2 || row > surface.rows() - 2) break;
-  }
-  return result;
+    if (best.found()) return MakeRayHit(r, best, surface.spec().frame, geo);
+  } while (walk.Advance());
+  return RayHit{};
 }
 
 }  // namespace terrain
