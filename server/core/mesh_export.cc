@@ -48,26 +48,29 @@ int64_t MeshVertexCount(const SampleRange& range, int64_t step) {
   return CoarseCount(range.row0, range.row1, step) * CoarseCount(range.col0, range.col1, step);
 }
 
-ExportedMesh BuildMesh(const Surface& surface, const SampleRange& range, int64_t step) {
-  ExportedMesh m;
-  m.step = step;
-  const GridFrame& f = surface.spec().frame;
-  const int64_t nr = CoarseCount(range.row0, range.row1, step);
-  const int64_t nc = CoarseCount(range.col0, range.col1, step);
-  m.grid_rows = nr;
-  m.grid_cols = nc;
-  auto sample_row = [&](int64_t i) { return std::min(range.row0 + i * step, range.row1); };
-  auto sample_col = [&](int64_t j) { return std::min(range.col0 + j * step, range.col1); };
+namespace {
 
-  const size_t n = size_t(nr) * size_t(nc);
-  m.has_data.assign(n, 0);
-  m.positions_exact.resize(3 * n);
-  std::vector<double> heights(n, 0.0);
+// The coarse grid of a mesh: every step-th sample of the range, plus its last
+// row and column.
+struct CoarseGrid {
+  SampleRange range;
+  int64_t step;
+  int64_t rows, cols;
+
+  int64_t SampleRow(int64_t i) const { return std::min(range.row0 + i * step, range.row1); }
+  int64_t SampleCol(int64_t j) const { return std::min(range.col0 + j * step, range.col1); }
+  size_t Vertex(int64_t i, int64_t j) const { return size_t(i) * size_t(cols) + size_t(j); }
+  size_t size() const { return size_t(rows) * size_t(cols); }
+};
+
+// Each vertex's height (has_data marks those with one); returns the lowest,
+// or 0 when none has data.
+double SampleVertexHeights(const Surface& surface, const CoarseGrid& g, ExportedMesh& m, std::vector<double>& heights) {
   double min_h = std::numeric_limits<double>::infinity();
-  for (int64_t i = 0; i < nr; ++i) {
-    for (int64_t j = 0; j < nc; ++j) {
-      const size_t v = size_t(i) * size_t(nc) + size_t(j);
-      const std::optional<double> h = surface.VertexHeight(sample_row(i), sample_col(j));
+  for (int64_t i = 0; i < g.rows; ++i) {
+    for (int64_t j = 0; j < g.cols; ++j) {
+      const size_t v = g.Vertex(i, j);
+      const std::optional<double> h = surface.VertexHeight(g.SampleRow(i), g.SampleCol(j));
       if (h && std::isfinite(*h)) {
         m.has_data[v] = 1;
         heights[v] = *h;
@@ -75,28 +78,58 @@ ExportedMesh BuildMesh(const Surface& surface, const SampleRange& range, int64_t
       }
     }
   }
-  if (!std::isfinite(min_h)) min_h = 0.0;
-  // glTF frame: (x, y, -z); sample (r, c) is at x = ox + c*sx, z = oz - r*sz.
-  auto gx = [&](int64_t j) { return f.origin_x + double(sample_col(j)) * f.spacing_x; };
-  auto gz = [&](int64_t i) { return -(f.origin_z - double(sample_row(i)) * f.spacing_z); };
+  return std::isfinite(min_h) ? min_h : 0.0;
+}
+
+// positions_exact in the glTF frame (x, y, -z), a vertex without data at the
+// lowest height; sets the origin.
+void WriteExactPositions(const GridFrame& f, const CoarseGrid& g, std::vector<double>& heights, double min_h,
+                         ExportedMesh& m) {
+  // Sample (r, c) is at x = ox + c*sx, z = oz - r*sz.
+  auto gx = [&](int64_t j) { return f.origin_x + double(g.SampleCol(j)) * f.spacing_x; };
+  auto gz = [&](int64_t i) { return -(f.origin_z - double(g.SampleRow(i)) * f.spacing_z); };
   m.origin = {gx(0), min_h, gz(0)};
-  for (int64_t i = 0; i < nr; ++i) {
-    for (int64_t j = 0; j < nc; ++j) {
-      const size_t v = size_t(i) * size_t(nc) + size_t(j);
+  for (int64_t i = 0; i < g.rows; ++i) {
+    for (int64_t j = 0; j < g.cols; ++j) {
+      const size_t v = g.Vertex(i, j);
       if (!m.has_data[v]) heights[v] = min_h;
       m.positions_exact[3 * v + 0] = gx(j);
       m.positions_exact[3 * v + 1] = heights[v];
       m.positions_exact[3 * v + 2] = gz(i);
     }
   }
+}
 
-  // Triangles, counter-clockwise seen from +y in the (x, y, -z) frame (A is
-  // north-west, B north-east, C south-west, D south-east):
-  //   bc: ABC -> (A, C, B), DCB -> (D, B, C); ad: ABD -> (A, D, B), ADC -> (A, C, D).
-  const bool north = surface.spec().rows_run_north;
+// The diagonal of coarse cell (i, j): the surface's own at step 1, else the
+// manifest's rule on the coarse grid.
+bool CoarseCellUsesBC(const Surface& surface, const CoarseGrid& g, int64_t i, int64_t j) {
+  if (g.step == 1) return surface.CellUsesBCDiagonal(g.SampleRow(i), g.SampleCol(j));
   const Triangulation tri = surface.spec().triangulation;
-  m.indices.reserve(size_t(nr - 1) * size_t(nc - 1) * 6);
-  std::vector<Vec3> acc(n, Vec3{0, 0, 0});
+  if (tri == Triangulation::kAlternating) {
+    const int64_t row = surface.spec().rows_run_north ? (g.rows - 2 - i) : i;
+    return ((row + j) & 1) == 0;
+  }
+  return tri == Triangulation::kBC;
+}
+
+// A cell in a missing tile has no faces even when its corners (shared with
+// present tiles) have data; a coarse cell checks the fine cells at its four
+// corners.
+bool CoarseCellInPresentTiles(const Surface& surface, const CoarseGrid& g, int64_t i, int64_t j) {
+  const int64_t r0 = g.SampleRow(i), r1 = g.SampleRow(i + 1) - 1, c0 = g.SampleCol(j), c1 = g.SampleCol(j + 1) - 1;
+  CellHeights unused;
+  return surface.CellCorners(r0, c0, &unused) &&
+         (g.step == 1 || (surface.CellCorners(r0, c1, &unused) && surface.CellCorners(r1, c0, &unused) &&
+                          surface.CellCorners(r1, c1, &unused)));
+}
+
+// Triangles, counter-clockwise seen from +y in the (x, y, -z) frame (A is
+// north-west, B north-east, C south-west, D south-east):
+//   bc: ABC -> (A, C, B), DCB -> (D, B, C); ad: ABD -> (A, D, B), ADC -> (A, C, D).
+// Returns each vertex's sum of its faces' normals, weighted by area.
+std::vector<Vec3> AddTriangles(const Surface& surface, const CoarseGrid& g, ExportedMesh& m) {
+  m.indices.reserve(size_t(g.rows - 1) * size_t(g.cols - 1) * 6);
+  std::vector<Vec3> acc(g.size(), Vec3{0, 0, 0});
   auto pos = [&](uint32_t v) {
     // Relative to the origin, in double, for the normals.
     return Vec3{m.positions_exact[3 * v] - m.origin[0], m.positions_exact[3 * v + 1] - m.origin[1],
@@ -111,28 +144,11 @@ ExportedMesh BuildMesh(const Surface& surface, const SampleRange& range, int64_t
     acc[b] = acc[b] + nrm;
     acc[c] = acc[c] + nrm;
   };
-  for (int64_t i = 0; i + 1 < nr; ++i) {
-    for (int64_t j = 0; j + 1 < nc; ++j) {
-      bool bc;
-      if (step == 1) {
-        bc = surface.CellUsesBCDiagonal(sample_row(i), sample_col(j));
-      } else if (tri == Triangulation::kAlternating) {
-        const int64_t row = north ? (nr - 2 - i) : i;
-        bc = ((row + j) & 1) == 0;
-      } else {
-        bc = tri == Triangulation::kBC;
-      }
-      // A cell in a missing tile has no faces even when its corners (shared
-      // with present tiles) have data; a coarse cell checks the fine cells
-      // at its four corners.
-      const int64_t r0 = sample_row(i), r1 = sample_row(i + 1) - 1, c0 = sample_col(j), c1 = sample_col(j + 1) - 1;
-      CellHeights unused;
-      if (!surface.CellCorners(r0, c0, &unused) ||
-          (step > 1 && (!surface.CellCorners(r0, c1, &unused) || !surface.CellCorners(r1, c0, &unused) ||
-                        !surface.CellCorners(r1, c1, &unused)))) {
-        continue;
-      }
-      const uint32_t a = uint32_t(i * nc + j), b = a + 1, c = uint32_t((i + 1) * nc + j), d = c + 1;
+  for (int64_t i = 0; i + 1 < g.rows; ++i) {
+    for (int64_t j = 0; j + 1 < g.cols; ++j) {
+      const bool bc = CoarseCellUsesBC(surface, g, i, j);
+      if (!CoarseCellInPresentTiles(surface, g, i, j)) continue;
+      const uint32_t a = uint32_t(i * g.cols + j), b = a + 1, c = uint32_t((i + 1) * g.cols + j), d = c + 1;
       if (bc) {
         add(a, c, b);
         add(d, b, c);
@@ -142,7 +158,13 @@ ExportedMesh BuildMesh(const Surface& surface, const SampleRange& range, int64_t
       }
     }
   }
+  return acc;
+}
 
+// The float buffers: positions relative to the origin, their bounds, and
+// unit normals (up where a vertex has no face).
+void FinishFloatBuffers(const std::vector<Vec3>& acc, ExportedMesh& m) {
+  const size_t n = acc.size();
   m.positions.resize(3 * n);
   m.normals.resize(3 * n);
   constexpr float kInf = std::numeric_limits<float>::infinity();
@@ -161,6 +183,22 @@ ExportedMesh BuildMesh(const Surface& surface, const SampleRange& range, int64_t
     m.normals[3 * v + 1] = float(u.y);
     m.normals[3 * v + 2] = float(u.z);
   }
+}
+
+}  // namespace
+
+ExportedMesh BuildMesh(const Surface& surface, const SampleRange& range, int64_t step) {
+  const CoarseGrid g{range, step, CoarseCount(range.row0, range.row1, step), CoarseCount(range.col0, range.col1, step)};
+  ExportedMesh m;
+  m.step = step;
+  m.grid_rows = g.rows;
+  m.grid_cols = g.cols;
+  m.has_data.assign(g.size(), 0);
+  m.positions_exact.resize(3 * g.size());
+  std::vector<double> heights(g.size(), 0.0);
+  const double min_h = SampleVertexHeights(surface, g, m, heights);
+  WriteExactPositions(surface.spec().frame, g, heights, min_h, m);
+  FinishFloatBuffers(AddTriangles(surface, g, m), m);
   return m;
 }
 
