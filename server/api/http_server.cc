@@ -46,6 +46,16 @@ class GuardedTaskQueue final : public httplib::TaskQueue {
   ConnectionGuard guard_;
 };
 
+// httplib copies a header's value from a const std::string&: the usual
+// types as constants spare building one for every answer.
+const std::string& ContentTypeValue(std::string_view type, std::string& other) {
+  static const std::string json = std::string(ApiResponse{}.content_type), binary = "application/octet-stream";
+  if (type == json) return json;
+  if (type == binary) return binary;
+  other.assign(type);
+  return other;
+}
+
 // httplib listens with a backlog of 5 (compiled into Debian's library),
 // which drops SYNs when dozens of load-test connections open at once.
 // listen() on a listening socket only updates the backlog, so this subclass
@@ -268,7 +278,8 @@ class HttpServer::Impl {
     if (!api.allow.empty()) res.set_header("Allow", api.allow);
     // Moved, not copied: batch answers can be tens of megabytes.
     res.body = std::move(api.body);
-    res.set_header("Content-Type", std::string(api.content_type));
+    std::string other;
+    res.set_header("Content-Type", ContentTypeValue(api.content_type, other));
   }
 
   Service& service_;
