@@ -24,7 +24,7 @@ command -v wrk >/dev/null || need+=(wrk)
 if ((${#need[@]})); then
   sudo_cmd=(); [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
   "${sudo_cmd[@]}" apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${need[@]}"
+  "${sudo_cmd[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${need[@]}"
 fi
 [ -x "$SERVER" ] || { echo "no terrain-server at $SERVER (ninja -C build terrain-server)" >&2; exit 1; }
 

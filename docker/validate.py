@@ -108,11 +108,13 @@ workers_m = re.search(r"^worker_processes (\d+);", conf, re.M)
 check(workers_m is not None, "nginx.conf sets a fixed worker_processes (auto counts the host's cores, not the container's)")
 workers = int(workers_m.group(1)) if workers_m else 0
 # Each worker's idle keep-alive connections hold a replica thread each (all on one replica when
-# the others are down); 32 more for requests in flight.
+# the others are down), with room for 32 requests in flight beside them. nginx does not cap its
+# busy connections to a replica (no max_conns: past it, open-source nginx answers 502 at once),
+# so a burst of more concurrent requests still waits for threads.
 check(threads >= workers * keepalive + 32,
       f"--threads {threads} >= {workers} nginx workers x upstream keepalive {keepalive} + 32 in flight")
 check("http_503" not in conf, "nginx does not retry 503 (tile_unavailable is the same on every replica)")
-check(re.search(r"location \^~ /admin/ \{\s*default_type application/json;\s*return 403", conf) is not None,
+check(re.search(r'location \^~ /admin/ \{\s*default_type "application/json; charset=utf-8";\s*return 403', conf) is not None,
       "nginx refuses /admin/ (the replicas trust loopback callers)")
 
 # ---------------------------------------------------------------------------- Kubernetes
@@ -124,6 +126,8 @@ dep, service, hpa = docs.get("Deployment"), docs.get("Service"), docs.get("Horiz
 pdb = docs.get("PodDisruptionBudget")
 check(dep is not None and service is not None and hpa is not None and pdb is not None,
       "Deployment, Service, HorizontalPodAutoscaler, PodDisruptionBudget present")
+if None in (dep, service, hpa, pdb):
+    sys.exit(f"\n{len(failures)} failed")
 check("replicas" not in dep["spec"], "the Deployment leaves its replica count to the HPA (kubectl apply would reset it)")
 check(dep["apiVersion"] == "apps/v1" and service["apiVersion"] == "v1" and hpa["apiVersion"] == "autoscaling/v2",
       "apiVersions apps/v1, v1, autoscaling/v2")

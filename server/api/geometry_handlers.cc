@@ -359,12 +359,11 @@ std::vector<PlacementRequest> ParsePlacements(const json& objects, const Terrain
 // the first disc too large on its own; both before any placement runs.
 void CheckDiscBudget(const Surface& surface, const std::vector<PlacementRequest>& requests) {
   int64_t disc_cells = 0;
-  std::optional<size_t> first_too_large;
-  for (size_t i = 0; i < requests.size(); ++i) {
-    const PlacementRequest& r = requests[i];
+  for (const PlacementRequest& r : requests) {
     const int64_t cells = DiscCells(surface, r.x, r.z, r.radius, r.scale);
-    if (cells > kMaxDiscCells && !first_too_large) first_too_large = i;
-    disc_cells += cells > kMaxDiscCells ? 0 : cells;  // refused on its own, below
+    // Refused on its own (400) when Place reaches its disc: an object whose
+    // centre has no data answers no_data first, whatever its radius.
+    disc_cells += cells > kMaxDiscCells ? 0 : cells;
   }
   if (disc_cells > kMaxRequestDiscCells) {
     throw BodyError{{ErrorCode::kTooManyPoints,
@@ -372,7 +371,6 @@ void CheckDiscBudget(const Surface& surface, const std::vector<PlacementRequest>
                          std::to_string(kMaxRequestDiscCells) +
                          " one request may; send the objects with large radii in smaller requests"}};
   }
-  if (first_too_large) DiscTooLarge(*first_too_large);
 }
 
 // {"id": <echoed>, "ok": false, "reason": ".."} or {"id", "ok": true,
@@ -420,7 +418,7 @@ std::string PlacementsAnswer(const json& objects, const std::vector<PlacementReq
   out.reserve(64 + objects.size() * 200);
   out += "{\"placements\":[";
   for (size_t i = 0; i < placements.size(); ++i) {
-    if (placements[i].status == PlacementStatus::kDiscTooLarge) DiscTooLarge(i);  // CheckDiscBudget agrees; a guard
+    if (placements[i].status == PlacementStatus::kDiscTooLarge) DiscTooLarge(i);  // the first one, by index
     if (i) out += ',';
     AppendPlacement(out, placements[i], objects[i], frame, requests[i].radius > 0);
   }

@@ -374,28 +374,48 @@ void Service::RecordLibraryAnswer(std::string_view method, std::string_view path
   Log(method, path, status, 0, 0);
 }
 
+namespace {
+
+// Appends `text` to out[*length..capacity) with control bytes, DEL and '\'
+// as \xNN, stopping (never splitting an escape) where the next would not fit.
+// Request paths arrive percent-decoded, and methods the library refused are
+// whatever the client sent: "%0A" or "%1B[31m" would forge a log line or
+// reach a terminal.
+void AppendLogText(std::string_view text, char* out, size_t capacity, size_t* length) {
+  static constexpr char kHex[] = "0123456789abcdef";
+  size_t n = *length;
+  for (const char ch : text) {
+    const unsigned char c = static_cast<unsigned char>(ch);
+    if (c >= 0x20 && c != 0x7f && c != '\\') {
+      if (n + 1 > capacity) break;
+      out[n++] = ch;
+    } else {
+      if (n + 4 > capacity) break;
+      out[n++] = '\\';
+      out[n++] = 'x';
+      out[n++] = kHex[c >> 4];
+      out[n++] = kHex[c & 15];
+    }
+  }
+  *length = n;
+}
+
+}  // namespace
+
 void Service::Log(std::string_view method, std::string_view path, int status, size_t points, uint64_t micros) {
   if (config_.access_log == nullptr) return;
-  // The path arrives percent-decoded: "%0A" or "%1B[31m" in a URL would
-  // forge a log line or reach a terminal. Control bytes are written as \xNN.
-  char printable[520];
+  // METHOD PATH STATUS points=N us=MICROSECONDS, one line: the method and
+  // path escaped and capped (64 and 512 bytes), the numbers always whole.
+  char line[768];
   size_t length = 0;
-  for (const char ch : path.substr(0, 512)) {
-    const unsigned char c = static_cast<unsigned char>(ch);
-    if (c >= 0x20 && c != 0x7f) {
-      printable[length++] = ch;
-    } else if (length + 4 <= sizeof printable) {
-      std::snprintf(printable + length, 5, "\\x%02x", c);
-      length += 4;
-    }
-    if (length + 4 > sizeof printable) break;
-  }
-  char line[640];
-  const int n = std::snprintf(line, sizeof line, "%.*s %.*s %d points=%zu us=%llu\n", int(method.size()),
-                              method.data(), int(length), printable, status, points,
-                              static_cast<unsigned long long>(micros));
+  AppendLogText(method.substr(0, 64), line, 64 * 4, &length);
+  line[length++] = ' ';
+  AppendLogText(path.substr(0, 512), line, 700, &length);  // the tail below takes at most 66 bytes
+  const int tail = std::snprintf(line + length, sizeof line - length, " %d points=%zu us=%llu\n", status, points,
+                                 static_cast<unsigned long long>(micros));
+  length += size_t(std::clamp(tail, 0, int(sizeof line - length) - 1));
   // One fwrite per line: stdio's own lock keeps lines whole across threads.
-  std::fwrite(line, 1, size_t(std::clamp(n, 0, int(sizeof line) - 1)), config_.access_log);
+  std::fwrite(line, 1, length, config_.access_log);
 }
 
 ApiResponse Service::Dispatch(const Catalog& catalog, size_t route, std::string_view name,

@@ -51,9 +51,9 @@ struct ProfileSpacing {
 };
 
 // The spacing asked (`spacing` when `by_spacing`, else `samples` over the
-// whole path), or ResourceExhausted when the samples plus the path's
-// `vertices` could pass `max_samples`. A loose bound, checked before any work:
-// vertices may merge with samples, and the callers check the merged answer.
+// whole path), or ResourceExhausted when the spaced samples alone, or the
+// path's `vertices` alone, pass `max_samples`: a bound checked before any
+// work (vertices may merge with samples; the callers check the merged answer).
 Result<ProfileSpacing> PlanProfileSpacing(double total, bool by_spacing, double spacing, int64_t samples,
                                           size_t vertices, size_t max_samples);
 

@@ -23,7 +23,7 @@ std::optional<long long> WholeNumber(std::string_view text) {
 
 std::optional<unsigned> CoresOf(long long quota, long long period) {
   if (quota <= 0 || period <= 0) return std::nullopt;
-  const long long cores = (quota + period - 1) / period;
+  const long long cores = quota / period + (quota % period != 0);  // rounded up, without overflow
   return unsigned(std::clamp<long long>(cores, 1, 1 << 16));
 }
 

@@ -69,7 +69,9 @@ def ensure_nginx() -> str:
         prefix = ["sudo", "-n"]
     else:
         pytest.fail("nginx is not installed and this user can neither apt-get (not root) nor sudo")
-    env = dict(os.environ, DEBIAN_FRONTEND="noninteractive")
+    # sudo resets the environment, so DEBIAN_FRONTEND goes through env(1).
+    prefix += ["env", "DEBIAN_FRONTEND=noninteractive"]
+    env = None
     had_pid = Path("/run/nginx.pid").exists()
     install = prefix + ["apt-get", "install", "-y", "-qq", "--no-install-recommends", "nginx"]
     if subprocess.run(install, env=env, timeout=150).returncode != 0:

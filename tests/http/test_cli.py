@@ -407,14 +407,27 @@ def test_access_log_has_one_line_a_request(fresh_server, terrains):
         r = s.post(server.url + "/v1/terrains/rand/heights", json={"points": [[0, 0], [1, 1], [1e9, 0]]}, timeout=10)
         assert r.status_code == 200
         assert s.get(server.url + "/v1/terrains/x%0Aforged%20GET%20/%20200%1B%5B31m", timeout=10).status_code == 404
+        # A literal backslash is escaped too, so "\x0a" in a log line always was a control byte.
+        assert s.get(server.url + "/nope/%5Cx0a", timeout=10).status_code == 404
+        # 600 control bytes: the line is cut at its cap, never past its buffer, and still ends.
+        assert s.get(server.url + "/" + "%0A" * 600, timeout=10).status_code == 404
+    # A method the library refuses is logged as sent, escaped: here with an ESC and a BEL.
+    with socket.create_connection((server.host, server.port), timeout=10) as raw:
+        raw.sendall(b"G\x1b]0;x\x07T / HTTP/1.1\r\nHost: t\r\n\r\n")
+        assert raw.recv(4096).startswith(b"HTTP/1.1 4")
     server.send_signal(signal.SIGTERM)
     assert server.wait(timeout=10) == 0
     lines = [line for line in server.stderr().splitlines() if " points=" in line]
-    assert len(lines) == 3, lines
+    assert len(lines) == 6, lines
     assert re.fullmatch(r"GET /v1/terrains/rand/height 200 points=1 us=\d+", lines[0]), lines[0]
     assert re.fullmatch(r"POST /v1/terrains/rand/heights 200 points=3 us=\d+", lines[1]), lines[1]
     assert re.fullmatch(r"GET /v1/terrains/x\\x0aforged GET / 200\\x1b\[31m 404 points=0 us=\d+", lines[2]), lines[2]
+    assert re.fullmatch(r"GET /nope/\\x5cx0a 404 points=0 us=\d+", lines[3]), lines[3]
+    assert re.fullmatch(r"GET /(\\x0a)+ 404 points=0 us=\d+", lines[4]) and 100 < lines[4].count("\\x0a") < 600, lines[4]
+    # (The library did not parse the path of that request, so the log has none.)
+    assert re.fullmatch(r"G\\x1b\]0;x\\x07T (/)? 4\d\d points=0 us=\d+", lines[5]), lines[5]
     assert not any(line.startswith("forged") for line in server.stderr().splitlines())
+    assert "\x1b" not in server.stderr() and "\x07" not in server.stderr()
 
 
 def test_no_access_log_writes_no_request_lines(fresh_server, terrains):

@@ -241,7 +241,7 @@ def test_place_request_of_many_large_discs_is_413_and_fewer_are_placed(tmp_path_
         r = api.post("/v1/terrains/discs/place", json={"objects": [huge] * 17})
         assert r.status_code == 400, r.text[:300]
         assert r.json()["error"]["code"] == "invalid_parameter" and "radius" in r.json()["error"]["message"]
-        # The first such disc is named, and refused before any of the others is placed.
+        # The first such disc is named.
         small = {"x": 0.0, "z": 0.0, "radius": 5.0}
         r = api.post("/v1/terrains/discs/place", json={"objects": [small, small, huge, huge]})
         assert r.status_code == 400, r.text[:300]

@@ -23,6 +23,7 @@ TEST(UsableCores, ACgroupV2QuotaIsRoundedUpToWholeCores) {
   EXPECT_EQ(CoresOfCpuMax("50000 100000"), 1u);      // half a CPU is still one thread
   EXPECT_EQ(CoresOfCpuMax("400000 100000\n"), 4u);
   EXPECT_EQ(CoresOfCpuMax("max 100000\n"), std::nullopt);  // no quota
+  EXPECT_EQ(CoresOfCpuMax("9223372036854775807 100000"), 1u << 16);  // huge: capped, no overflow
   for (const char* bad : {"", "\n", "100000", "abc 100000", "100000 0", "-1 100000", "100000 100000 7"}) {
     EXPECT_EQ(CoresOfCpuMax(bad), std::nullopt) << '"' << bad << '"';
   }
