@@ -354,9 +354,9 @@ std::vector<PlacementRequest> ParsePlacements(const json& objects, const Terrain
           " covers more than " + std::to_string(kMaxDiscCells) + " cells; use a smaller radius");
 }
 
-// Discs are checked one by one (kDiscTooLarge); many large ones together
-// would still hold the cores for minutes. The total is checked first, then
-// the first disc too large on its own; both before any placement runs.
+// Discs are checked one by one (kDiscTooLarge, where Place reaches the
+// disc); many large ones together would still hold the cores for minutes, so
+// their total is checked here, before any placement runs.
 void CheckDiscBudget(const Surface& surface, const std::vector<PlacementRequest>& requests) {
   int64_t disc_cells = 0;
   for (const PlacementRequest& r : requests) {
