@@ -50,6 +50,9 @@ for i, b in enumerate([
     '{"points": [{"lat": 36.05, "lon": -83.95}, {"lon": -84, "lat": 36.1}]}',
     '{"points": []}', '{"p\\u006fints": [[1.5,-2.25e1]]}', ' {\n\t"points" : [ [ 0 , 0 ] ] } ',
     '{"points": [[0,0]}', '{"points": [[0,0,0]]}', '{"points": [{"lat": 1}]}', '{}',
+    # Long runs of compact pairs, which the separator bitmap reads (it needs 80 bytes past a pair).
+    '{"points":[' + ",".join(f"[{x * 7.125 - 80:.3f},{-x * 3.5:.2f}]" for x in range(24)) + "]}",
+    '{"points":[' + ",".join(f"[{x},-0.{x}]" for x in range(30)) + ",[1e3,0],[-0,0]]}",
 ]):
     write("fuzz_points_json", f"{i:02d}", b)
 

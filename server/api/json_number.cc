@@ -11,6 +11,10 @@
 #include <cmath>
 #include <limits>
 
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
 namespace terrain::api {
 
 namespace {
@@ -187,6 +191,111 @@ size_t ParseJsonNumberPrefix(std::string_view s, double* out) {
     *out = ParseWithFromChars(s.substr(0, length), int64_t(integer_digits) + written_exponent <= 0);
   }
   return length;
+}
+
+namespace {
+
+#if defined(__x86_64__)
+// For a decimal point at byte p of a 16-byte window (16: none), the shuffle
+// that moves the bytes before it one place on, over the point, and a zero
+// in at byte 0: the digits then stand together at the window's end.
+struct PointClosingShuffles {
+  alignas(16) uint8_t at[17][16];
+  constexpr PointClosingShuffles() : at{} {
+    for (int p = 0; p <= 16; ++p) {
+      for (int j = 0; j < 16; ++j) at[p][j] = uint8_t(j > p || p == 16 ? j : j > 0 ? j - 1 : 0x80);
+    }
+  }
+};
+constexpr PointClosingShuffles kPointClosingShuffles;
+
+// 16 zero bytes then 16 of 0xFF: the 16 from offset 16 - k keep bytes k.. .
+alignas(16) constexpr uint8_t kKeepFrom[32] = {0,    0,    0,    0,    0,    0,    0,    0,    0,    0,    0,
+                                               0,    0,    0,    0,    0,    0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF,
+                                               0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF};
+
+// text[first, last) (1-16 bytes, the 16 before `last` readable) as
+// -?(0|[1-9][0-9]*)(\.[0-9]+)?: true with its digits as an integer, the
+// count of those after the point, and the sign; false for anything else,
+// which the general parser then decides.
+struct ShortDecimal {
+  double mantissa;  // exact
+  unsigned fraction_digits;
+  bool negative;
+};
+[[gnu::target("sse4.1"), gnu::always_inline]] inline bool ReadShortDecimal(const char* first, const char* last,
+                                                                                 ShortDecimal* out) {
+  const unsigned length = unsigned(last - first);
+  const __m128i text = _mm_loadu_si128(reinterpret_cast<const __m128i*>(last - 16));
+  const __m128i digits = _mm_sub_epi8(text, _mm_set1_epi8('0'));
+  const __m128i is_digit = _mm_cmpeq_epi8(_mm_min_epu8(digits, _mm_set1_epi8(9)), digits);
+  const unsigned digit_bits = unsigned(_mm_movemask_epi8(is_digit));
+  const unsigned point_bits = unsigned(_mm_movemask_epi8(_mm_cmpeq_epi8(text, _mm_set1_epi8('.'))));
+  const bool negative = *first == '-';
+  // Bit k stands for byte k of the window; the number's bytes are the last `length`.
+  const unsigned number = (0xFFFFu << (16 - length + unsigned(negative))) & 0xFFFFu;  // without the sign
+  const unsigned point = point_bits & number;
+  if (number == 0 || (point & (point - 1)) != 0 || (digit_bits & number) != (number & ~point)) return false;
+  const unsigned start = unsigned(std::countr_zero(number));               // the first digit
+  const unsigned point_at = point ? unsigned(std::countr_zero(point)) : 16;  // 16: no point
+  // A digit on both sides of the point, no leading zero. (16 bytes hold at
+  // most 15 digits and a point, below 2^53 and exact, or 16 digits and no
+  // point, which the conversion to double rounds correctly.)
+  if (point_at == start || point_at == 15) return false;
+  if (first[start - (16 - length)] == '0' && start + 1 < point_at) return false;
+  const __m128i keep = _mm_loadu_si128(reinterpret_cast<const __m128i*>(kKeepFrom + 16 - start));
+  const __m128i values = _mm_and_si128(_mm_and_si128(digits, is_digit), keep);  // 0-9, zeros elsewhere
+  const __m128i packed = _mm_shuffle_epi8(
+      values, _mm_load_si128(reinterpret_cast<const __m128i*>(kPointClosingShuffles.at[point_at])));
+  // Pairs, fours, then eights of digits (the first of two is the higher in the text).
+  const __m128i pairs = _mm_maddubs_epi16(packed, _mm_set1_epi16(0x010A));
+  const __m128i fours = _mm_madd_epi16(pairs, _mm_set1_epi32(0x00010064));
+  const __m128i eights = _mm_madd_epi16(_mm_packus_epi32(fours, fours), _mm_set1_epi32(0x00012710));
+  const uint64_t mantissa = uint64_t(uint32_t(_mm_cvtsi128_si32(eights))) * 100000000u +
+                            uint32_t(_mm_extract_epi32(eights, 1));
+  out->mantissa = double(int64_t(mantissa));
+  out->fraction_digits = point ? 15 - point_at : 0;
+  out->negative = negative;
+  return true;
+}
+
+// Both numbers of a pair, their two divisions in one instruction (division
+// is the slowest step, and the pair's are independent).
+[[gnu::target("sse4.1")]] bool ParseShortDecimalPairSse41(const char* x_first, const char* x_last,
+                                                                   const char* z_first, const char* z_last,
+                                                                   double* x, double* z) {
+  ShortDecimal a, b;
+  if (!ReadShortDecimal(x_first, x_last, &a) || !ReadShortDecimal(z_first, z_last, &b)) return false;
+  const __m128d quotients = _mm_div_pd(_mm_set_pd(b.mantissa, a.mantissa),
+                                       _mm_set_pd(kExactPowersOfTen[b.fraction_digits], kExactPowersOfTen[a.fraction_digits]));
+  const __m128i signs = _mm_set_epi64x(int64_t(uint64_t(b.negative) << 63), int64_t(uint64_t(a.negative) << 63));
+  const __m128d signed_quotients = _mm_or_pd(quotients, _mm_castsi128_pd(signs));
+  _mm_storel_pd(x, signed_quotients);
+  _mm_storeh_pd(z, signed_quotients);
+  return true;
+}
+
+bool HasSse41() {
+  static const bool has = __builtin_cpu_supports("sse4.1");
+  return has;
+}
+#endif
+
+}  // namespace
+
+bool ParseJsonNumberSpans(std::string_view text, size_t x_first, size_t x_last, size_t z_first, size_t z_last,
+                          double* x, double* z) {
+#if defined(__x86_64__)
+  if (x_last - x_first - 1 < 16 && z_last - z_first - 1 < 16 && x_last >= 16 && z_last >= 16 && HasSse41() &&
+      ParseShortDecimalPairSse41(text.data() + x_first, text.data() + x_last, text.data() + z_first,
+                                 text.data() + z_last, x, z)) {
+    return true;
+  }
+#endif
+  const auto whole = [&](size_t first, size_t last, double* value) {
+    return last > first && ParseJsonNumberPrefix(text.substr(first), value) == last - first;
+  };
+  return whole(x_first, x_last, x) && whole(z_first, z_last, z);
 }
 
 size_t JsonNumberLength(std::string_view s) {

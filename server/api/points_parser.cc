@@ -9,6 +9,10 @@
 #include <limits>
 #include <string>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "api/json_number.h"
 #include "api/parallel.h"
 
@@ -16,6 +20,21 @@ namespace terrain::api {
 namespace {
 
 bool IsJsonSpace(char c) { return c == ' ' || c == '\n' || c == '\r' || c == '\t'; }
+
+#if defined(__SSE2__)
+// The bytes ',' '[' and ']' of the 64 at p, one bit a byte (bit k: p[k]).
+uint64_t SeparatorBits(const char* p) {
+  uint64_t bits = 0;
+  for (int k = 0; k < 4; ++k) {
+    const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 16 * k));
+    const __m128i separator = _mm_or_si128(
+        _mm_or_si128(_mm_cmpeq_epi8(v, _mm_set1_epi8(',')), _mm_cmpeq_epi8(v, _mm_set1_epi8('['))),
+        _mm_cmpeq_epi8(v, _mm_set1_epi8(']')));
+    bits |= uint64_t(uint32_t(_mm_movemask_epi8(separator))) << (16 * k);
+  }
+  return bits;
+}
+#endif
 
 // A one-pass scanner over the exact shapes this route takes. Every method
 // returns false after recording the first error.
@@ -45,6 +64,7 @@ class Scanner {
   bool Pairs(size_t begin, size_t stop, size_t* end) {
     i_ = begin;
     while (true) {
+      if (Peek() == '[') CompactRun(stop);
       if (Peek() != '[' || out_.size() >= max_points_ || !PairPoint()) return false;
       SkipSpace();
       if (Peek() == ']') {
@@ -275,6 +295,7 @@ class Scanner {
       if (!parts_.empty() && i_ == parts_.front().begin && TakeParts()) {
         return Expect(']', "expected ',' or ']' in \"points\"");
       }
+      if (Peek() == '[') CompactRun(parts_.empty() ? std::string_view::npos : parts_.front().begin);
       if (out_.size() >= max_points_) {
         Fail(ErrorCode::kTooManyPoints, "more than " + std::to_string(max_points_) +
                                             " points in one request (--max-points); split the batch");
@@ -336,6 +357,57 @@ class Scanner {
     out_.push_back(Point2{x, z});
     i_ = size_t(p + z_length + 1 - s_.data());
     return true;
+  }
+
+  // Compact pairs "[x,z]," from i_ (a '['), many at once. The places of each
+  // pair's brackets and comma come from a bitmap of the separator bytes, 64
+  // bytes at a time, so each number is parsed from a known start and end and
+  // the parses do not wait for one another (in CompactPair, where a number
+  // starts depends on where the one before ended). A pair is taken only
+  // when its numbers fill exactly the spans between its separators and the
+  // next pair follows at once, before `limit`. It stops at the first pair
+  // that is anything else (the last one, spaces, an error, the point limit)
+  // with i_ at that pair's '[', and the scanner goes on from there: errors
+  // and their offsets are the scanner's own.
+  void CompactRun(size_t limit) {
+#if defined(__SSE2__)
+    if (lat_lon_ && !out_.empty()) return;  // Form's error is the scanner's to give
+    // Separator blocks (64 bytes) and number windows (16) stay inside the body.
+    constexpr size_t kTail = 64 + 16;
+    if (s_.size() < kTail) return;
+    limit = std::min(limit, s_.size() - kTail);
+    if (i_ >= limit) return;
+    const char* const s = s_.data();
+    size_t block = i_;
+    uint64_t bits = SeparatorBits(s + block);
+    const auto next = [&]() -> size_t {  // the next separator's index, or npos past `limit`
+      while (bits == 0) {
+        block += 64;
+        if (block > limit) return std::string_view::npos;
+        bits = SeparatorBits(s + block);
+      }
+      const size_t at = block + size_t(std::countr_zero(bits));
+      bits &= bits - 1;
+      return at;
+    };
+    size_t open = next();  // i_ itself
+    while (out_.size() < max_points_) {
+      const size_t comma = next(), close = next(), after = next(), following = next();
+      if (following >= limit) break;  // (npos too)
+      if (s[comma] != ',' || s[close] != ']' || after != close + 1 || s[after] != ',' ||
+          following != after + 1 || s[following] != '[') {
+        break;
+      }
+      double x, z;
+      if (!ParseJsonNumberSpans(s_, open + 1, comma, comma + 1, close, &x, &z)) break;
+      out_.push_back(Point2{x, z});
+      lat_lon_ = false;
+      open = following;
+    }
+    i_ = open;
+#else
+    (void)limit;
+#endif
   }
 
   bool Arity() {

@@ -7,6 +7,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -208,6 +209,71 @@ TEST(JsonNumber, RandomTextParsesAsTheGrammarSays) {
     if (::testing::Test::HasFailure()) return;
   }
   EXPECT_GT(numbers, 30000);
+}
+
+// ParseJsonNumberSpans: two numbers whose ends the caller knows, as in a
+// compact pair "[x,z]". Whether each span is exactly one number must be the
+// grammar's answer and the values from_chars', for spans of every shape the
+// vector path takes (up to 16 bytes, no exponent: the point at every place,
+// signs, leading zeros) and random text around and in them, with the spans
+// near the body's start (fewer than 16 bytes before their end) too.
+bool SpansMatchTheReferences(const std::string& prefix, const std::string& x, const std::string& z) {
+  // Sometimes nothing after the pair but its ']', sometimes the 16 bytes ParseJsonNumberPrefix's window needs.
+  const std::string text = prefix + x + "," + z + "]" + std::string((x.size() + z.size()) % 2 ? 0 : 16, ']');
+  const size_t x_first = prefix.size(), x_last = x_first + x.size();
+  const size_t z_first = x_last + 1, z_last = z_first + z.size();
+  const bool want = !x.empty() && !z.empty() && ReferenceLength(x) == x.size() && ReferenceLength(z) == z.size();
+  double got_x = 0, got_z = 0;
+  const bool got = ParseJsonNumberSpans(text, x_first, x_last, z_first, z_last, &got_x, &got_z);
+  EXPECT_EQ(got, want) << "'" << x << "', '" << z << "' after '" << prefix << "'";
+  if (!got || !want) return false;
+  for (const auto& [span, value] : {std::pair{x, got_x}, std::pair{z, got_z}}) {
+    double reference = 0;
+    if (std::from_chars(span.data(), span.data() + span.size(), reference).ec != std::errc{}) return false;
+    EXPECT_EQ(std::bit_cast<uint64_t>(value), std::bit_cast<uint64_t>(reference)) << "'" << span << "'";
+  }
+  return true;
+}
+
+TEST(JsonNumber, SpansOfEveryShortShapeParseAsTheGrammarSays) {
+  std::mt19937_64 rng(21);
+  const auto digits = [&](int n, bool nonzero_first) {
+    std::string d;
+    for (int k = 0; k < n; ++k) d += char('0' + ((k == 0 && nonzero_first) ? 1 + rng() % 9 : rng() % 10));
+    return d;
+  };
+  const std::string hand[] = {"0", "-0", "0.0", "-0.0", "00", "01", "-01", "0.5", "-0.5", "1.", ".5", "-.5", "-",
+                              "--1", "1.2.3", "1e5", "1E+5", "2e-3", "+1", " 1", "1 ", "1,", "123456789012345",
+                              "-123456789012345", "1234567890123456", "12345678.1234567", "9007199254740993",
+                              "0.000000000000001", "99999999999999.9", "1e999", "-1e999"};
+  int numbers = 0;
+  for (const std::string& x : hand) {
+    for (const std::string& z : hand) numbers += SpansMatchTheReferences(std::string(20, '['), x, z);
+  }
+  for (int integer = 0; integer <= 16; ++integer) {
+    for (int fraction = 0; fraction <= 16; ++fraction) {
+      for (int trial = 0; trial < 20; ++trial) {
+        std::string x = rng() % 2 ? "-" : "";
+        x += integer == 0 ? "0" : digits(integer, rng() % 8 != 0);  // now and then a leading zero
+        if (fraction > 0) (x += '.') += digits(fraction, false);
+        const std::string z = rng() % 2 ? x : std::to_string(int(rng() % 2000) - 1000) + ".25";
+        const std::string prefix(rng() % 24, "[,]"[rng() % 3]);
+        numbers += SpansMatchTheReferences(prefix, x, z) + SpansMatchTheReferences(prefix, z, x);
+        if (::testing::Test::HasFailure()) return;
+      }
+    }
+  }
+  const std::string alphabet = "0123456789000111999.-+eE/: x,]";
+  for (int i = 0; i < 200000; ++i) {
+    std::string parts[3];
+    for (std::string& part : parts) {
+      const int n = int(rng() % 19);
+      for (int k = 0; k < n; ++k) part += alphabet[rng() % alphabet.size()];
+    }
+    numbers += SpansMatchTheReferences(parts[0], parts[1], parts[2]);
+    if (::testing::Test::HasFailure()) return;
+  }
+  EXPECT_GT(numbers, 10000);
 }
 
 TEST(JsonNumber, FormatsIntegersWithoutAFractionAndNonFiniteAsNull) {

@@ -184,10 +184,13 @@ TEST(PointsJson, CompactPairsParseAsTheGeneralStepsDo) {
   int compared = 0;
   for (int i = 0; i < 4000; ++i) {
     std::string compact = "{\"points\":[";
-    const int n = 1 + int(rng() % 4);
+    // Short bodies, and long ones of mostly good pairs, which CompactRun
+    // reads from the separators' bitmap until a pair that is not.
+    const bool long_body = i % 2;
+    const int n = long_body ? 8 + int(rng() % 40) : 1 + int(rng() % 4);
     for (int k = 0; k < n; ++k) {
       if (k) compact += ',';
-      compact += pairs[rng() % pairs.size()];
+      compact += pairs[long_body && rng() % 16 ? rng() % 7 : rng() % pairs.size()];
     }
     compact += rng() % 8 ? "]}" : "";  // now and then the body ends early
     if (rng() % 2) compact += std::string(16, ' ');  // room for the number window, or not
@@ -214,7 +217,83 @@ TEST(PointsJson, CompactPairsParseAsTheGeneralStepsDo) {
     ASSERT_EQ(a.size(), b.size()) << compact;
     EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(Point2)), 0) << compact;
   }
-  EXPECT_GT(compared, 100);
+  EXPECT_GT(compared, 300);
+}
+
+// Long compact bodies with one bad pair deep inside: the error, its offset
+// included, is the one a person can count by hand, whatever pair the
+// separator bitmap stopped at.
+TEST(PointsJson, LongCompactBodiesFailAtTheirBadPair) {
+  std::string head = "{\"points\":[";  // 11 bytes
+  for (int i = 0; i < 100; ++i) head += "[1.5,-2.25],";  // 12 bytes each: the bad pair starts at byte 1211
+  std::string tail;  // long enough for the bitmap to reach past the bad pair (it stops 80 bytes before the end)
+  for (int i = 0; i < 20; ++i) tail += ",[3.5,4.5]";
+  tail += "]}";
+  const struct {
+    const char* pair;
+    ErrorCode code;
+    const char* message;
+  } cases[] = {
+      {"[1.5,x]", ErrorCode::kInvalidJson, "malformed JSON at byte 1216: expected a number for z of point 100"},
+      {"[-x,2]", ErrorCode::kInvalidJson, "malformed JSON at byte 1212: expected a number for x of point 100"},
+      {"[1.5,\"2\"]", ErrorCode::kInvalidParameter, "z of point 100 must be a number, got a string"},
+      {"[1.5,2.5,3]", ErrorCode::kInvalidParameter, "point 100 must have exactly two numbers [x, z]"},
+      {"[1.5]", ErrorCode::kInvalidParameter, "point 100 must have exactly two numbers [x, z]"},
+      {"[01,2]", ErrorCode::kInvalidJson, "malformed JSON at byte 1213: expected ',' or ']' in point 100"},
+      {"[1.,2]", ErrorCode::kInvalidJson, "malformed JSON at byte 1212: expected a number for x of point 100"},
+      {"[1,2}", ErrorCode::kInvalidJson, "malformed JSON at byte 1215: expected ',' or ']' in point 100"},
+      {"[1,2[", ErrorCode::kInvalidJson, "malformed JSON at byte 1215: expected ',' or ']' in point 100"},
+      {"[1,2,", ErrorCode::kInvalidParameter, "point 100 must have exactly two numbers [x, z]"},
+      {",5,6]", ErrorCode::kInvalidJson,
+       "malformed JSON at byte 1211: expected a point, [x, z] or {\"lat\": .., \"lon\": ..}"},
+      {"[1]2]", ErrorCode::kInvalidParameter, "point 100 must have exactly two numbers [x, z]"},
+      {"[1,2]x", ErrorCode::kInvalidJson, "malformed JSON at byte 1216: expected ',' or ']' in \"points\""},
+      {"[1,2]][0,0]", ErrorCode::kInvalidJson, "malformed JSON at byte 1217: expected ',' or '}' in the body object"},
+      {"x[7,8]", ErrorCode::kInvalidJson,
+       "malformed JSON at byte 1211: expected a point, [x, z] or {\"lat\": .., \"lon\": ..}"},
+      {"{\"lat\":1,\"lon\":2}", ErrorCode::kInvalidParameter,
+       "point 100 mixes [x, z] and {\"lat\", \"lon\"} forms; use one form per request"},
+  };
+  for (const auto& c : cases) {
+    std::vector<Point2> pts;
+    const auto error = Parse(head + c.pair + tail, &pts);
+    ASSERT_TRUE(error) << c.pair;
+    EXPECT_EQ(error->code, c.code) << c.pair;
+    EXPECT_EQ(error->message, c.message) << c.pair;
+  }
+  // And the same body with a good pair there, also after a space: every
+  // point, in order.
+  for (const char* pair : {"[7,8]", " [7,8]"}) {
+    std::vector<Point2> pts;
+    ASSERT_FALSE(Parse(head + pair + tail, &pts)) << pair;
+    ASSERT_EQ(pts.size(), 121u);
+    EXPECT_EQ(pts[99].x, 1.5);
+    EXPECT_EQ(pts[99].z, -2.25);
+    EXPECT_EQ(pts[100].x, 7);
+    EXPECT_EQ(pts[100].z, 8);
+    EXPECT_EQ(pts[120].x, 3.5);
+    EXPECT_EQ(pts[120].z, 4.5);
+  }
+}
+
+TEST(PointsJson, MaxPointsHoldsInLongCompactBodies) {
+  std::string body = "{\"points\":[";
+  for (int i = 0; i < 200; ++i) body += std::string(i ? "," : "") + "[" + std::to_string(i) + ".5,1.25]";
+  body += "]}";
+  std::vector<Point2> pts;
+  ASSERT_FALSE(Parse(body, &pts, nullptr, 200));
+  ASSERT_EQ(pts.size(), 200u);
+  EXPECT_EQ(pts[199].x, 199.5);
+  for (size_t limit : {199, 100, 57, 1}) {
+    std::vector<Point2> kept;
+    const auto error = Parse(body, &kept, nullptr, limit);
+    ASSERT_TRUE(error) << limit;
+    // A body over the limit costs no more than the limit: parsing stopped there.
+    EXPECT_LE(kept.size(), limit);
+    EXPECT_EQ(error->code, ErrorCode::kTooManyPoints);
+    EXPECT_EQ(error->message, "more than " + std::to_string(limit) +
+                                  " points in one request (--max-points); split the batch");
+  }
 }
 
 // ---- Parsing in parts: every answer, points or error, is the sequential one.
