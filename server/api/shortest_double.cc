@@ -20,8 +20,8 @@ constexpr char kDigitPairs[] =
 
 // Binary exponents (value in [2^E, 2^(E+1))) the exact path takes: from
 // 2^-9 (0.00195...) to below 2^53 (9.0e15), which holds every height a
-// terrain has. Below that, 10^k would not fit 64 bits; from 2^53 on, the
-// scale would drop below one (shift <= 1, k <= 0).
+// terrain has. Below that, the shift would reach 64; from 2^53 on, the
+// gap between doubles is 2 or more and k would be negative.
 constexpr int kMinExponent = -9;
 constexpr int kMaxExponent = 52;
 
@@ -148,64 +148,60 @@ char* WriteShortestDouble(char* out, double value) {
   if (bits >> 63) *out++ = '-';
   // The value is m * 2^(E-52). Everything below is exact integer arithmetic
   // on 4 m 10^k / 2^shift, the factor 4 making the halfway points to the
-  // neighbouring doubles integers too. k puts the value in [10^16, 2 10^17),
-  // where the interval that rounds to it is at least 1.6 wide, so it always
-  // holds an integer, and 10^k < 2^64.
+  // neighbouring doubles integers too. k = -floor((E-52) log10 2) makes the
+  // gap between neighbouring doubles w = 10^k 2^(E-52), in [1, 10), at the
+  // scale of the last digit: the value is then m w < 2^53 * 10, of 16 or 17
+  // digits, and 10^k < 2^64 (k <= 19).
   const uint64_t fraction = bits & ((uint64_t(1) << 52) - 1);
   const uint64_t mantissa = fraction | (uint64_t(1) << 52);
   const int shift = 54 - exponent;                    // 2..63
-  const int k = 16 - ((exponent * 78913) >> 18);      // 16 - floor(E log10 2)
+  const int k = -(((exponent - 52) * 78913) >> 18);   // 0..19
   const uint64_t scale = kPowersOfTen[k];
-  const uint128 mid = uint128(mantissa * 4) * scale;  // < 2^119
+  const uint128 mid = uint128(mantissa * 4) * scale;  // < 2^118
   const uint128 upper = mid + 2 * uint128(scale);
   // At a power of two the next double down is half as far as the next up.
   const uint128 lower = mid - (fraction == 0 ? 1 : 2) * uint128(scale);
   // Round-to-even parsing gives an even mantissa its halfway points too.
   // (In this range the inclusion of the bounds, the lopsided interval at a
-  // power of two and the clamp below never change the answer: below 2^52 the
-  // bounds are never integers at this scale; at E = 52 they end in 5 while a
-  // digit is always dropped; and a power of two here has an exact decimal of
-  // at most 16 digits, farther than the wider half-interval from any shorter
-  // one. They keep the arithmetic that of the general algorithm.)
+  // power of two and the clamp below never change the answer: the bounds,
+  // (2m +/- 1) 10^k 2^(E-53), are integers only if k >= 53 - E, never here;
+  // a power of two here has an exact decimal of at most 16 digits, farther
+  // than the wider half-interval from any shorter one; and the value's
+  // nearest integer lies inside the interval, which is at least one wide, or
+  // is the value itself at a power of two (2^E 10^k is an integer for
+  // E >= -22). They keep the arithmetic that of the general algorithm.)
   const bool bounds_included = (mantissa & 1) == 0;
   const uint64_t below_one = (uint64_t(1) << shift) - 1;
 
-  // The integers in the interval, then the widest power of ten that still
-  // has a multiple there: the fewest digits.
+  // The integers in the interval that rounds to the value: [low, high].
   uint64_t high = IntegerPart(upper, shift);
   if ((uint64_t(upper) & below_one) == 0 && !bounds_included) --high;
   uint64_t low = IntegerPart(lower, shift);
   if ((uint64_t(lower) & below_one) != 0 || !bounds_included) ++low;
   const uint64_t whole = IntegerPart(mid, shift);
-  uint64_t digits = whole;  // whole / 10^dropped, kept by the loop (no division by a variable)
-  int dropped = 0;
-  // A step keeps a digit less while the interval still holds a multiple of
-  // ten. The first two without branches, as selects: where most values stop
-  // varies at random, and a mispredicted loop exit costs more than a step.
-  bool fits = true;
-  for (int step = 0; step < 2 || fits; ++step) {
-    const uint64_t next_high = high / 10, next_low = (low + 9) / 10;
-    fits = next_low <= next_high;
-    if (step >= 2 && !fits) break;
-    high = fits ? next_high : high;
-    low = fits ? next_low : low;
-    digits = fits ? digits / 10 : digits;
-    dropped += fits;
+  uint64_t digits;
+  int dropped;
+  const uint64_t high_tens = high / 10;
+  if ((low + 9) / 10 <= high_tens) {
+    // A multiple of ten in the interval: as it is narrower than ten, the
+    // only one, and any shorter decimal there is that one too. So the
+    // shortest is it without its trailing zeros.
+    digits = high_tens;
+    dropped = 1;
+    while (digits % 10 == 0) {
+      digits /= 10;
+      ++dropped;
+    }
+  } else {
+    // Every decimal in the interval has this many digits: the one closest
+    // to the value, ties to even (`below` is what the integer part left,
+    // in units of 2^-shift).
+    const uint64_t below = uint64_t(mid) & below_one;
+    const uint64_t half = uint64_t(1) << (shift - 1);
+    digits = whole + ((below > half) | ((below == half) & (whole & 1)));
+    digits = digits < low ? low : digits > high ? high : digits;
+    dropped = 0;
   }
-
-  // Of those, the one closest to the value, ties to even: what was dropped,
-  // (rest + below / 2^shift) / unit, against one half.
-  const uint64_t unit = kPowersOfTen[dropped];
-  const int64_t twice_rest_minus_unit = int64_t(2 * (whole - digits * unit)) - int64_t(unit);
-  const uint64_t below = uint64_t(mid) & below_one;
-  // 2 rest - unit + 2 below / 2^shift, where 2 below / 2^shift lies in [0, 2).
-  const uint64_t half_below = uint64_t(1) << (shift - 1);
-  // (& and |, not && and ||: the cases come at random, so branches would be mispredicted.)
-  const bool odd = digits & 1;
-  const bool round_up = (twice_rest_minus_unit >= 1) | ((twice_rest_minus_unit == 0) & ((below > 0) | odd)) |
-                        ((twice_rest_minus_unit == -1) & ((below > half_below) | ((below == half_below) & odd)));
-  digits += round_up;
-  digits = digits < low ? low : digits > high ? high : digits;
   return WriteDecimal(out, digits, dropped - k);
 }
 
