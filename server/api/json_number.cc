@@ -2,6 +2,7 @@
 
 #include "api/decimal_powers.h"
 #include "api/shortest_double.h"
+#include "api/simd.h"
 
 #include <algorithm>
 #include <bit>
@@ -11,7 +12,7 @@
 #include <cmath>
 #include <limits>
 
-#if defined(__x86_64__)
+#if TERRAIN_X86_SIMD
 #include <immintrin.h>
 #endif
 
@@ -195,7 +196,7 @@ size_t ParseJsonNumberPrefix(std::string_view s, double* out) {
 
 namespace {
 
-#if defined(__x86_64__)
+#if TERRAIN_X86_SIMD
 // For a decimal point at byte p of a 16-byte window (16: none), the shuffle
 // that moves the bytes before it one place on, over the point, and a zero
 // in at byte 0: the digits then stand together at the window's end.
@@ -285,7 +286,7 @@ bool HasSse41() {
 
 bool ParseJsonNumberSpans(std::string_view text, size_t x_first, size_t x_last, size_t z_first, size_t z_last,
                           double* x, double* z) {
-#if defined(__x86_64__)
+#if TERRAIN_X86_SIMD
   if (x_last - x_first - 1 < 16 && z_last - z_first - 1 < 16 && x_last >= 16 && z_last >= 16 && HasSse41() &&
       ParseShortDecimalPairSse41(text.data() + x_first, text.data() + x_last, text.data() + z_first,
                                  text.data() + z_last, x, z)) {

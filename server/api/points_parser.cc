@@ -9,19 +9,20 @@
 #include <limits>
 #include <string>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
 #include "api/json_number.h"
 #include "api/parallel.h"
+#include "api/simd.h"
+
+#if TERRAIN_X86_SIMD
+#include <emmintrin.h>
+#endif
 
 namespace terrain::api {
 namespace {
 
 bool IsJsonSpace(char c) { return c == ' ' || c == '\n' || c == '\r' || c == '\t'; }
 
-#if defined(__SSE2__)
+#if TERRAIN_X86_SIMD
 // The bytes ',' '[' and ']' of the 64 at p, one bit a byte (bit k: p[k]).
 uint64_t SeparatorBits(const char* p) {
   uint64_t bits = 0;
@@ -370,7 +371,7 @@ class Scanner {
   // with i_ at that pair's '[', and the scanner goes on from there: errors
   // and their offsets are the scanner's own.
   void CompactRun(size_t limit) {
-#if defined(__SSE2__)
+#if TERRAIN_X86_SIMD
     if (lat_lon_ && !out_.empty()) return;  // Form's error is the scanner's to give
     // Separator blocks (64 bytes) and number windows (16) stay inside the body.
     constexpr size_t kTail = 64 + 16;

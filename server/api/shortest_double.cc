@@ -1,11 +1,16 @@
 #include "api/shortest_double.h"
 
 #include "api/decimal_powers.h"
+#include "api/simd.h"
 
 #include <bit>
 #include <charconv>
 #include <cstdint>
 #include <cstring>
+
+#if TERRAIN_X86_SIMD
+#include <emmintrin.h>
+#endif
 
 namespace terrain::api {
 
@@ -48,6 +53,28 @@ uint64_t EightDigitsAscii(uint32_t v) {
   return (tens | ((pairs - 10 * tens) << 8)) + 0x3030303030303030ull;
 }
 
+#if TERRAIN_X86_SIMD
+// The eight decimal digits of v < 10^8 as eight 16-bit lanes, the first
+// digit in the lowest: 4 + 4 by one multiplication, then each half divided
+// by 1000, 100, 10 and 1 at once (multiplying by fixed-point reciprocals)
+// and the next higher digits taken off (the SSE2 conversion of
+// Wojciech Mula's and Milo Yip's itoa benchmarks).
+inline __m128i EightDigitLanes(uint32_t v) {
+  const __m128i value = _mm_cvtsi32_si128(int(v));
+  const __m128i high_four = _mm_srli_epi64(_mm_mul_epu32(value, _mm_set1_epi32(int(0xd1b71759))), 45);  // v / 10^4
+  const __m128i low_four = _mm_sub_epi32(value, _mm_mul_epu32(high_four, _mm_set1_epi32(10000)));
+  const __m128i times_four = _mm_slli_epi64(_mm_unpacklo_epi16(high_four, low_four), 2);
+  const __m128i spread = _mm_unpacklo_epi32(_mm_unpacklo_epi16(times_four, times_four),
+                                            _mm_unpacklo_epi16(times_four, times_four));
+  // Lanes a, ab, abc, abcd, e, ef, efg, efgh.
+  const __m128i prefixes = _mm_mulhi_epu16(_mm_mulhi_epu16(spread, _mm_setr_epi16(8389, 5243, 13108, int16_t(32768), 8389,
+                                                                                  5243, 13108, int16_t(32768))),
+                                           _mm_setr_epi16(1 << 7, 1 << 11, 1 << 13, int16_t(1 << 15), 1 << 7, 1 << 11,
+                                                          1 << 13, int16_t(1 << 15)));
+  return _mm_sub_epi16(prefixes, _mm_slli_epi64(_mm_mullo_epi16(prefixes, _mm_set1_epi16(10)), 16));
+}
+#endif
+
 // A number's digits as text held in 64-bit words, the first character in
 // the lowest byte of the first word (little-endian memory order): 24 digits,
 // leading zeros included, then '0's. Read back eight characters at a time
@@ -62,8 +89,16 @@ struct DigitText {
     uint16_t pair;
     std::memcpy(&pair, kDigitPairs + 2 * (rest / 100000000), 2);
     words[0] = 0x0000303030303030ull | (uint64_t(pair) << 48);
+#if TERRAIN_X86_SIMD
+    const __m128i text = _mm_add_epi8(_mm_packus_epi16(EightDigitLanes(uint32_t(rest % 100000000)),
+                                                       EightDigitLanes(uint32_t(digits % 100000000))),
+                                      _mm_set1_epi8('0'));
+    words[1] = uint64_t(_mm_cvtsi128_si64(text));
+    words[2] = uint64_t(_mm_cvtsi128_si64(_mm_unpackhi_epi64(text, text)));
+#else
     words[1] = EightDigitsAscii(uint32_t(rest % 100000000));
     words[2] = EightDigitsAscii(uint32_t(digits % 100000000));
+#endif
     words[3] = words[4] = words[5] = words[6] = 0x3030303030303030ull;
   }
 

@@ -1,5 +1,5 @@
 // The shortest decimal that parses back to a double, written the way
-// std::to_chars(first, last, value) writes it, byte for byte, and about 1.4x
+// std::to_chars(first, last, value) writes it, byte for byte, and about 1.6x
 // as fast on the values heights take (docs/performance.md).
 #pragma once
 
