@@ -285,13 +285,18 @@ bool HasSse41() {
 }  // namespace
 
 bool ParseJsonNumberSpans(std::string_view text, size_t x_first, size_t x_last, size_t z_first, size_t z_last,
-                          double* x, double* z) {
+                          double* x, double* z, unsigned* vector_misses) {
 #if TERRAIN_X86_SIMD
-  if (x_last - x_first - 1 < 16 && z_last - z_first - 1 < 16 && x_last >= 16 && z_last >= 16 && HasSse41() &&
-      ParseShortDecimalPairSse41(text.data() + x_first, text.data() + x_last, text.data() + z_first,
-                                 text.data() + z_last, x, z)) {
-    return true;
+  if (x_last - x_first - 1 < 16 && z_last - z_first - 1 < 16 && x_last >= 16 && z_last >= 16 &&
+      (vector_misses == nullptr || *vector_misses < kVectorMissLimit) && HasSse41()) {
+    if (ParseShortDecimalPairSse41(text.data() + x_first, text.data() + x_last, text.data() + z_first,
+                                   text.data() + z_last, x, z)) {
+      return true;
+    }
+    if (vector_misses != nullptr) ++*vector_misses;
   }
+#else
+  (void)vector_misses;
 #endif
   const auto whole = [&](size_t first, size_t last, double* value) {
     return last > first && ParseJsonNumberPrefix(text.substr(first), value) == last - first;

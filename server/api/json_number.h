@@ -19,15 +19,20 @@ namespace terrain::api {
 // returns its length, 0 when `text` does not start with one.
 size_t ParseJsonNumberPrefix(std::string_view text, double* value);
 
-// Whether text[x_first, x_last) and text[z_first, z_last) are each exactly
-// one JSON number, parsed into *x and *z as ParseJsonNumberPrefix parses
-// them (*x and *z are unspecified when not), for a caller that already knows
-// where the numbers end. Numbers of up to 16 bytes and 15 digits without an
-// exponent are read from the 16 bytes that end where they end in a few
-// vector steps (with SSE4.1); anything else goes through
-// ParseJsonNumberPrefix.
+// Whether text[x_first, x_last) and text[z_first, z_last), both inside
+// `text`, are each exactly one JSON number, parsed into *x and *z as
+// ParseJsonNumberPrefix parses them (*x and *z are unspecified when not),
+// for a caller that already knows where the numbers end. Numbers of up to 16
+// bytes without an exponent are read from the 16 bytes that end where they
+// end in a few vector steps (with SSE4.1, when at least 16 bytes of `text`
+// are there); anything else, both numbers then, goes through
+// ParseJsonNumberPrefix. With `vector_misses`, pairs the vector steps could
+// not read are counted there, and from kVectorMissLimit on they are no
+// longer tried: a body written another way (exponents) pays for them only
+// a few times.
+inline constexpr unsigned kVectorMissLimit = 8;
 bool ParseJsonNumberSpans(std::string_view text, size_t x_first, size_t x_last, size_t z_first, size_t z_last,
-                          double* x, double* z);
+                          double* x, double* z, unsigned* vector_misses = nullptr);
 
 // Length of the JSON number at the start of `text`, 0 when there is none.
 size_t JsonNumberLength(std::string_view text);

@@ -65,7 +65,7 @@ class Scanner {
   bool Pairs(size_t begin, size_t stop, size_t* end) {
     i_ = begin;
     while (true) {
-      if (Peek() == '[') CompactRun(stop);
+      if (i_ >= compact_retry_at_ && Peek() == '[') CompactRun(stop);
       if (Peek() != '[' || out_.size() >= max_points_ || !PairPoint()) return false;
       SkipSpace();
       if (Peek() == ']') {
@@ -296,7 +296,9 @@ class Scanner {
       if (!parts_.empty() && i_ == parts_.front().begin && TakeParts()) {
         return Expect(']', "expected ',' or ']' in \"points\"");
       }
-      if (Peek() == '[') CompactRun(parts_.empty() ? std::string_view::npos : parts_.front().begin);
+      if (i_ >= compact_retry_at_ && Peek() == '[') {
+        CompactRun(parts_.empty() ? std::string_view::npos : parts_.front().begin);
+      }
       if (out_.size() >= max_points_) {
         Fail(ErrorCode::kTooManyPoints, "more than " + std::to_string(max_points_) +
                                             " points in one request (--max-points); split the batch");
@@ -360,30 +362,35 @@ class Scanner {
     return true;
   }
 
-  // Compact pairs "[x,z]," from i_ (a '['), many at once. The places of each
-  // pair's brackets and comma come from a bitmap of the separator bytes, 64
-  // bytes at a time, so each number is parsed from a known start and end and
-  // the parses do not wait for one another (in CompactPair, where a number
-  // starts depends on where the one before ended). A pair is taken only
-  // when its numbers fill exactly the spans between its separators and the
-  // next pair follows at once, before `limit`. It stops at the first pair
-  // that is anything else (the last one, spaces, an error, the point limit)
-  // with i_ at that pair's '[', and the scanner goes on from there: errors
-  // and their offsets are the scanner's own.
+  // Compact pairs "[x,z]," from i_ (a '['), many at once, also with one
+  // space after each comma ("[x, z], [x, z]", as Python's json.dumps writes
+  // them). The places of each pair's brackets and comma come from a bitmap
+  // of the separator bytes, 64 bytes at a time, so each number is parsed
+  // from a known start and end and the parses do not wait for one another
+  // (in CompactPair, where a number starts depends on where the one before
+  // ended). A pair is taken only when its numbers fill exactly the spans
+  // between its separators and the next pair follows at once, before
+  // `limit`. It stops at the first pair that is anything else (the last
+  // one, other spacing, an error, the point limit) with i_ at that pair's
+  // '[', and the scanner goes on from there: errors and their offsets are
+  // the scanner's own. A body of another layout would pay for a bitmap a
+  // pair, so after a run that takes nothing the callers wait a while
+  // (compact_retry_at_) before they try again.
   void CompactRun(size_t limit) {
 #if TERRAIN_X86_SIMD
     if (lat_lon_ && !out_.empty()) return;  // Form's error is the scanner's to give
-    // Separator blocks (64 bytes) and number windows (16) stay inside the body.
-    constexpr size_t kTail = 64 + 16;
-    if (s_.size() < kTail) return;
-    limit = std::min(limit, s_.size() - kTail);
+    // Separator blocks (64 bytes from a block start up to `limit`) stay
+    // inside the body; number windows end where their numbers end.
+    constexpr size_t kBlock = 64;
+    if (s_.size() < kBlock) return;
+    limit = std::min(limit, s_.size() - kBlock);
     if (i_ >= limit) return;
     const char* const s = s_.data();
     size_t block = i_;
     uint64_t bits = SeparatorBits(s + block);
     const auto next = [&]() -> size_t {  // the next separator's index, or npos past `limit`
       while (bits == 0) {
-        block += 64;
+        block += kBlock;
         if (block > limit) return std::string_view::npos;
         bits = SeparatorBits(s + block);
       }
@@ -391,21 +398,23 @@ class Scanner {
       bits &= bits - 1;
       return at;
     };
+    const size_t start = i_;
     size_t open = next();  // i_ itself
     while (out_.size() < max_points_) {
       const size_t comma = next(), close = next(), after = next(), following = next();
       if (following >= limit) break;  // (npos too)
-      if (s[comma] != ',' || s[close] != ']' || after != close + 1 || s[after] != ',' ||
-          following != after + 1 || s[following] != '[') {
-        break;
-      }
+      if (s[comma] != ',' || s[close] != ']' || after != close + 1 || s[after] != ',' || s[following] != '[') break;
+      const size_t gap = following - after;  // "],[" or "], ["
+      if (gap != 1 && !(gap == 2 && s[after + 1] == ' ')) break;
+      const size_t z_first = comma + 1 + (s[comma + 1] == ' ');
       double x, z;
-      if (!ParseJsonNumberSpans(s_, open + 1, comma, comma + 1, close, &x, &z)) break;
+      if (!ParseJsonNumberSpans(s_, open + 1, comma, z_first, close, &x, &z, &vector_misses_)) break;
       out_.push_back(Point2{x, z});
       lat_lon_ = false;
       open = following;
     }
     i_ = open;
+    if (open == start) compact_retry_at_ = start + 16 * kBlock;
 #else
     (void)limit;
 #endif
@@ -467,11 +476,15 @@ class Scanner {
   bool TakeParts() {
     parts_done_->wait();
     size_t total = out_.size();
+    bool whole = !lat_lon_;
     for (const Part& part : parts_) {
-      if (!part.ok) return false;
+      whole = whole && part.ok;
       total += part.points.size();
     }
-    if (lat_lon_ || total > max_points_) return false;
+    if (!whole || total > max_points_) {
+      parts_ = {};  // the rest is the scanner's, compact runs included
+      return false;
+    }
     for (const Part& part : parts_) out_.insert(out_.end(), part.points.begin(), part.points.end());
     i_ = parts_.back().end;
     parts_taken_ = unsigned(parts_.size());
@@ -497,6 +510,8 @@ class Scanner {
   std::span<Part> parts_;
   std::latch* parts_done_ = nullptr;
   unsigned parts_taken_ = 0;
+  size_t compact_retry_at_ = 0;  // CompactRun waits until here after a run that took nothing
+  unsigned vector_misses_ = 0;   // pairs ParseJsonNumberSpans' vector steps could not read
 };
 
 // The first '[' in [from, limit) that follows "]," (spaces allowed around the

@@ -25,8 +25,8 @@ constexpr char kDigitPairs[] =
 
 // Binary exponents (value in [2^E, 2^(E+1))) the exact path takes: from
 // 2^-9 (0.00195...) to below 2^53 (9.0e15), which holds every height a
-// terrain has. Below that, the shift would reach 64; from 2^53 on, the
-// gap between doubles is 2 or more and k would be negative.
+// terrain has. Below that, the shift would reach 64; above it, it drops
+// below 2 (and at 2^54 to 0, where the shifts by 64 - shift are undefined).
 constexpr int kMinExponent = -9;
 constexpr int kMaxExponent = 52;
 
@@ -40,6 +40,7 @@ int DecimalLength(uint64_t v) {
   return guess + (v >= kPowersOfTen[guess]);
 }
 
+#if !TERRAIN_X86_SIMD
 // The eight decimal digits of v < 10^8 as eight ASCII bytes, the first in
 // the lowest-order byte (stored first in little-endian memory): 4 + 4, then
 // 2 + 2 + 2 + 2, then one a byte, each step on every lane at once
@@ -52,6 +53,7 @@ uint64_t EightDigitsAscii(uint32_t v) {
   const uint64_t tens = ((pairs * 103) >> 10) & 0x000F000F000F000Full;
   return (tens | ((pairs - 10 * tens) << 8)) + 0x3030303030303030ull;
 }
+#endif
 
 #if TERRAIN_X86_SIMD
 // The eight decimal digits of v < 10^8 as eight 16-bit lanes, the first
@@ -192,7 +194,7 @@ char* WriteShortestDouble(char* out, double value) {
   const int shift = 54 - exponent;                    // 2..63
   const int k = -(((exponent - 52) * 78913) >> 18);   // 0..19
   const uint64_t scale = kPowersOfTen[k];
-  const uint128 mid = uint128(mantissa * 4) * scale;  // < 2^118
+  const uint128 mid = uint128(mantissa * 4) * scale;  // < 2^119
   const uint128 upper = mid + 2 * uint128(scale);
   // At a power of two the next double down is half as far as the next up.
   const uint128 lower = mid - (fraction == 0 ? 1 : 2) * uint128(scale);

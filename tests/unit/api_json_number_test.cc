@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "api/json_number.h"
+#include "unit/guarded_text.h"
 
 namespace terrain::api {
 namespace {
@@ -274,6 +275,32 @@ TEST(JsonNumber, SpansOfEveryShortShapeParseAsTheGrammarSays) {
     if (::testing::Test::HasFailure()) return;
   }
   EXPECT_GT(numbers, 10000);
+}
+
+// The vector read takes the 16 bytes that end where a number ends: at the
+// body's first bytes it must not look before them, nor past the body's end
+// anywhere. Spans at both edges of a text between unreadable pages.
+TEST(JsonNumber, SpansAtTheTextsEdgesAreReadInsideIt) {
+  using terrain::testing::GuardedText;
+  for (const std::string& pair : {std::string("1.5,-2.25"), std::string("7,8"), std::string("-1234567.125,0.5"),
+                                  std::string("123456789012345,-9.75"), std::string("1e3,2")}) {
+    const size_t comma = pair.find(',');
+    for (const std::string& pad : {std::string(), std::string(5, ']'), std::string(20, ']')}) {
+      for (const bool at_end : {false, true}) {
+        const std::string text = at_end ? pad + pair : pair + pad;
+        const GuardedText guarded(text, at_end ? GuardedText::Edge::kEnd : GuardedText::Edge::kStart);
+        const size_t first = at_end ? pad.size() : 0;
+        double x = 0, z = 0, want_x = 0, want_z = 0;
+        ASSERT_TRUE(ParseJsonNumberSpans(guarded.view(), first, first + comma, first + comma + 1,
+                                         first + pair.size(), &x, &z))  // a stray read ends the test here
+            << text;
+        std::from_chars(pair.data(), pair.data() + comma, want_x);
+        std::from_chars(pair.data() + comma + 1, pair.data() + pair.size(), want_z);
+        EXPECT_EQ(x, want_x) << text;
+        EXPECT_EQ(z, want_z) << text;
+      }
+    }
+  }
 }
 
 TEST(JsonNumber, FormatsIntegersWithoutAFractionAndNonFiniteAsNull) {

@@ -11,6 +11,7 @@
 
 #include "api/json_number.h"
 #include "api/points_parser.h"
+#include "unit/guarded_text.h"
 
 namespace terrain::api {
 namespace {
@@ -199,25 +200,34 @@ TEST(PointsJson, CompactPairsParseAsTheGeneralStepsDo) {
       spaced += c;
       if (c == '[' && spaced.size() > 12) spaced += ' ';  // after the points array's own '['
     }
+    // And as Python's json.dumps spaces it, one space after every comma
+    // (CompactRun reads that layout too).
+    std::string python;
+    for (size_t k = 0; k < compact.size(); ++k) {
+      python += compact[k];
+      if (compact[k] == ',' && k > 11) python += ' ';
+    }
     std::vector<Point2> a, b;
     const auto ea = ParsePointsJson(compact, kNoLimit, a, nullptr);
-    const auto eb = ParsePointsJson(spaced, kNoLimit, b, nullptr);
-    ASSERT_EQ(bool(ea), bool(eb)) << compact << "\n" << spaced;
-    if (ea) {
-      const auto without_offsets = [](std::string m) {
-        const size_t at = m.find(" at byte ");
-        if (at != std::string::npos) m.erase(at, m.find(':', at) - at);
-        return m;
-      };
-      EXPECT_EQ(ea->code, eb->code) << compact;
-      EXPECT_EQ(without_offsets(ea->message), without_offsets(eb->message)) << compact;
-      continue;
+    for (const std::string* other : {&spaced, &python}) {
+      const auto eb = ParsePointsJson(*other, kNoLimit, b, nullptr);
+      ASSERT_EQ(bool(ea), bool(eb)) << compact << "\n" << *other;
+      if (ea) {
+        const auto without_offsets = [](std::string m) {
+          const size_t at = m.find(" at byte ");
+          if (at != std::string::npos) m.erase(at, m.find(':', at) - at);
+          return m;
+        };
+        EXPECT_EQ(ea->code, eb->code) << compact << "\n" << *other;
+        EXPECT_EQ(without_offsets(ea->message), without_offsets(eb->message)) << compact << "\n" << *other;
+        continue;
+      }
+      ++compared;
+      ASSERT_EQ(a.size(), b.size()) << compact << "\n" << *other;
+      EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(Point2)), 0) << compact << "\n" << *other;
     }
-    ++compared;
-    ASSERT_EQ(a.size(), b.size()) << compact;
-    EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(Point2)), 0) << compact;
   }
-  EXPECT_GT(compared, 300);
+  EXPECT_GT(compared, 600);
 }
 
 // Long compact bodies with one bad pair deep inside: the error, its offset
@@ -226,7 +236,7 @@ TEST(PointsJson, CompactPairsParseAsTheGeneralStepsDo) {
 TEST(PointsJson, LongCompactBodiesFailAtTheirBadPair) {
   std::string head = "{\"points\":[";  // 11 bytes
   for (int i = 0; i < 100; ++i) head += "[1.5,-2.25],";  // 12 bytes each: the bad pair starts at byte 1211
-  std::string tail;  // long enough for the bitmap to reach past the bad pair (it stops 80 bytes before the end)
+  std::string tail;  // long enough for the bitmap to reach past the bad pair (it stops 64 bytes before the end)
   for (int i = 0; i < 20; ++i) tail += ",[3.5,4.5]";
   tail += "]}";
   const struct {
@@ -293,6 +303,38 @@ TEST(PointsJson, MaxPointsHoldsInLongCompactBodies) {
     EXPECT_EQ(error->code, ErrorCode::kTooManyPoints);
     EXPECT_EQ(error->message, "more than " + std::to_string(limit) +
                                   " points in one request (--max-points); split the batch");
+  }
+}
+
+// Bodies between unreadable pages: the separator bitmap's 64-byte blocks
+// and the numbers' 16-byte windows stay inside the body, at its start and
+// its end, compact or spaced, whole or cut anywhere near the end.
+TEST(PointsJson, CompactRunsReadOnlyTheBody) {
+  using terrain::testing::GuardedText;
+  for (const char* comma : {",", ", "}) {
+    std::string body = "{\"points\":[";
+    for (int i = 0; i < 300; ++i) {
+      body += std::string(i ? comma : "") + "[" + std::to_string(i % 7 * 1000 - 3000) + "." + std::to_string(i % 9) +
+              comma + std::to_string(i) + ".25]";
+    }
+    body += "]}";
+    std::vector<Point2> want;
+    ASSERT_FALSE(Parse(body, &want));
+    ASSERT_EQ(want.size(), 300u);
+    for (const GuardedText::Edge edge : {GuardedText::Edge::kStart, GuardedText::Edge::kEnd}) {
+      const GuardedText guarded(body, edge);
+      std::vector<Point2> got;
+      ASSERT_FALSE(ParsePointsJson(guarded.view(), kNoLimit, got, nullptr));  // a stray read ends the test here
+      ASSERT_EQ(got.size(), want.size());
+      EXPECT_EQ(std::memcmp(got.data(), want.data(), want.size() * sizeof(Point2)), 0);
+    }
+    for (size_t cut = body.size() - 200; cut < body.size(); ++cut) {
+      const GuardedText guarded(std::string_view(body).substr(0, cut), GuardedText::Edge::kEnd);
+      std::vector<Point2> got;
+      const auto error = ParsePointsJson(guarded.view(), kNoLimit, got, nullptr);
+      ASSERT_TRUE(error) << cut;
+      EXPECT_EQ(error->code, ErrorCode::kInvalidJson) << cut;
+    }
   }
 }
 

@@ -13,7 +13,8 @@ add_terrain_test(api_connection_guard_test SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/a
                  LIBS terrain::http)
 # The same number, points and shortest-double tests on the scalar paths that
 # CPUs without x86-64's vector units take (TERRAIN_SCALAR_ONLY, api/simd.h):
-# those three sources compiled again without their SSE2/SSE4.1 code.
+# those three sources compiled again without their SSE2/SSE4.1 code. (Their
+# objects are linked whole, so the library's copies are never pulled in.)
 add_terrain_test(api_scalar_numbers_test
                  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/api_json_number_test.cc
                          ${CMAKE_CURRENT_SOURCE_DIR}/api_shortest_double_test.cc
