@@ -3,8 +3,9 @@
 // JSON: {"points": [[x, z], ...]} or {"points": [{"lat": .., "lon": ..}, ...]}
 // is scanned in one pass straight into a vector of Point2, numbers through
 // the strict JSON number rules of json_number.h. Runs of pairs written
-// without spaces, "[x,z],[x,z]", are read from a bitmap of their separators
-// (SSE2), which gives every number's span before it is parsed. Binary: N little-endian
+// without spaces, "[x,z],[x,z]", or with one after each comma, are read from
+// a bitmap of their separators (SSE2), which gives every number's span
+// before it is parsed. Binary: N little-endian
 // float64 (x, z) pairs, viewed in place when the buffer is aligned.
 #pragma once
 
