@@ -14,7 +14,7 @@ cd "$(dirname "$0")/.."
 out=build-s390x
 mkdir -p "$out"
 gtest=/usr/src/googletest/googletest
-cxx=(s390x-linux-gnu-g++ -std=c++20 -O2 -pthread -I"$gtest/include" -I"$gtest" -Iserver)
+cxx=(s390x-linux-gnu-g++ -std=c++20 -O2 -pthread -I"$gtest/include" -I"$gtest" -Iserver -Itests)
 
 # GoogleTest's objects are kept between runs; ours are always rebuilt (seconds).
 pids=()
