@@ -13,8 +13,6 @@
 #include <fmt/compile.h>
 #include <fmt/format.h>
 #include <simdjson.h>
-
-#include <iterator>
 #endif
 
 #include <charconv>
@@ -22,6 +20,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <utility>
@@ -144,6 +143,56 @@ void BM_ParsePointsJson(benchmark::State& state) {
   state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(n));
 }
 
+// The parser alone on other layouts of the same 100k points, one thread:
+// how much of BM_ParsePointsJson's speed a client gets that writes its
+// bodies differently. range(0) picks the layout of kLayouts.
+struct BodyLayout {
+  const char* name;
+  const char* head;  // before the first pair
+  const char* pair;  // printf format of one pair, x then z
+  const char* separator;
+  const char* tail;
+};
+constexpr BodyLayout kLayouts[] = {
+    {"compact %.3f (batch-load)", "{\"points\":[", "[%.3f,%.3f]", ",", "]}"},
+    {"Python json.dumps, [x, z], [x, z]", "{\"points\": [", "[%.3f, %.3f]", ", ", "]}"},
+    {"compact %.6e", "{\"points\":[", "[%.6e,%.6e]", ",", "]}"},
+    {"pretty, \\n  [ x , z ]", "{\n \"points\" : [\n  ", "[ %.3f , %.3f ]", ",\n  ", "\n ]\n}"},
+    {"compact %.17g", "{\"points\":[", "[%.17g,%.17g]", ",", "]}"},
+};
+
+std::string LayoutBody(const std::vector<Point2>& points, const BodyLayout& layout) {
+  std::string body = layout.head;
+  char buf[96];
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (i) body += layout.separator;
+    const int n = std::snprintf(buf, sizeof buf, layout.pair, points[i].x, points[i].z);
+    body.append(buf, size_t(n));
+  }
+  body += layout.tail;
+  return body;
+}
+
+void BM_ParsePointsJsonLayouts(benchmark::State& state) {
+  constexpr size_t kPoints = 100000;
+  const BodyLayout& layout = kLayouts[state.range(0)];
+  // %.17g and %.6e write other numbers than the three decimals; the points
+  // are the same draw, so only the text differs.
+  const std::string body = LayoutBody(RandomPoints(kPoints), layout);
+  std::vector<Point2> out;
+  for (auto _ : state) {
+    auto error = terrain::api::ParsePointsJson(body, kPoints, out, nullptr, 1);
+    if (error) {
+      state.SkipWithError(error->message.c_str());
+      return;
+    }
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.SetLabel(layout.name);
+  state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(kPoints));
+  state.counters["body_bytes_per_point"] = double(body.size()) / double(kPoints);
+}
+
 // The shortest round-trip formatting of the answers alone, on heights of
 // the demo terrain: the server's writer (WriteShortestDouble), and
 // std::to_chars, which writes the same characters, for reference.
@@ -237,6 +286,7 @@ BENCHMARK(BM_ParsePointsJson)
     ->ArgsProduct({{1000, 10000, 100000, 1000000}, {1}})
     ->ArgsProduct({{1000, 10000, 100000, 1000000}, {2}})
     ->UseRealTime();
+BENCHMARK(BM_ParsePointsJsonLayouts)->DenseRange(0, std::size(kLayouts) - 1)->UseRealTime();
 
 }  // namespace
 

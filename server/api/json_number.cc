@@ -5,6 +5,7 @@
 #include "api/simd.h"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <charconv>
 #include <cstring>
@@ -43,6 +44,49 @@ constexpr double kExactPowersOfTen[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,
                                         1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
 
 using uint128_t = unsigned __int128;
+
+// kPowersOfFive[k] = 5^k for k in 0..22, all below 2^52.
+constexpr auto kPowersOfFive = [] {
+  std::array<uint64_t, 23> powers{};
+  powers[0] = 1;
+  for (size_t k = 1; k < powers.size(); ++k) powers[k] = powers[k - 1] * 5;
+  return powers;
+}();
+static_assert(kPowersOfFive[22] < (uint64_t(1) << 52));
+
+// (high * 2^64 + low) / divisor and its remainder, for high < divisor (so
+// the quotient fits 64 bits): one divq on x86-64, where the compiler would
+// call the general 128-bit division.
+uint64_t DivideNarrow(uint64_t high, uint64_t low, uint64_t divisor, uint64_t* remainder) {
+#if defined(__x86_64__)
+  uint64_t quotient, rest;
+  asm("divq %4" : "=a"(quotient), "=d"(rest) : "a"(low), "d"(high), "rm"(divisor) : "cc");
+  *remainder = rest;
+  return quotient;
+#else
+  const uint128_t numerator = (uint128_t(high) << 64) | low;
+  *remainder = uint64_t(numerator % divisor);
+  return uint64_t(numerator / divisor);
+#endif
+}
+
+// mantissa / 10^k correctly rounded, for a mantissa of 54-64 bits (above
+// Clinger's fast path: the 16-19 significant digits of a double printed in
+// full, as most JSON writers do) and k in 1..22. 10^k = 5^k * 2^k with
+// 5^k < 2^52, so the value is mantissa / 5^k scaled by a power of two,
+// which is exact. The quotient is taken to 63-64 bits with the remainder
+// as a sticky bit in its lowest place; rounding that to 53 bits is rounding
+// the exact quotient (at least ten bits are dropped, and the sticky bit
+// only breaks what would be a tie), and the power of two, at most 2^-83
+// here, keeps the value normal.
+double DivideByPowerOfTen(uint64_t mantissa, int k) {
+  const uint64_t divisor = kPowersOfFive[k];
+  const int shift = 63 - std::bit_width(mantissa) + std::bit_width(divisor);  // 1..61
+  uint64_t remainder = 0;
+  const uint64_t quotient =
+      DivideNarrow(mantissa >> (64 - shift), mantissa << shift, divisor, &remainder) | uint64_t(remainder != 0);
+  return double(quotient) * std::bit_cast<double>(uint64_t(1023 - shift - k) << 52);
+}
 
 int CountTrailingZeros128(uint128_t v) {  // v != 0
   const uint64_t low = uint64_t(v);
@@ -135,7 +179,9 @@ size_t ParseJsonNumberPrefix(std::string_view s, double* out) {
   // exponent, eight digits at a time. When the digits fit 19 (so the
   // mantissa fits 64 bits), the mantissa fits 2^53 and the power of ten is
   // exact (|exponent| <= 22), one multiplication or division is correctly
-  // rounded (Clinger's fast path); anything else goes to from_chars.
+  // rounded (Clinger's fast path). A longer mantissa of at most 19 digits
+  // over a power of ten up to 10^22 (a double printed in full) takes one
+  // integer division; anything else goes to from_chars.
   const char* const begin = s.data();
   const char* const end = begin + s.size();
   const char* p = begin;
@@ -184,6 +230,10 @@ size_t ParseJsonNumberPrefix(std::string_view s, double* out) {
     v = exponent >= 0 ? v * kExactPowersOfTen[exponent] : v / kExactPowersOfTen[-exponent];
     // The sign as a bit, not a branch: coordinates' signs are random, so a
     // branch here would be mispredicted half the time.
+    *out = std::bit_cast<double>(std::bit_cast<uint64_t>(v) | (uint64_t(negative) << 63));
+  } else if (digits <= 19 && exponent >= -22 && exponent < 0) {
+    // digits <= 19: the mantissa fits 64 bits (and is >= 2^53 here).
+    const double v = DivideByPowerOfTen(mantissa, int(-exponent));
     *out = std::bit_cast<double>(std::bit_cast<uint64_t>(v) | (uint64_t(negative) << 63));
   } else {
     // The value lies in [10^(order-1), 10^order) with order = integer digits

@@ -1,8 +1,10 @@
 // The strict JSON number grammar of query strings and bodies, and the
 // shortest round-trip formatting of answers.
+#include <algorithm>
 #include <bit>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <random>
@@ -111,6 +113,85 @@ TEST(JsonNumber, FastPathAgreesWithFromCharsOnTypicalCoordinates) {
     double in_body = 0;  // with room for the 16-byte window after it
     EXPECT_EQ(ParseJsonNumberPrefix(std::string(text) + ",0000000000000000]", &in_body), std::strlen(text)) << text;
     EXPECT_EQ(std::bit_cast<uint64_t>(in_body), std::bit_cast<uint64_t>(want)) << text;
+  }
+}
+
+// The digits of a double printed in full (16-19 significant digits, a
+// mantissa above 2^53) and a negative power of ten up to 10^-22 take the
+// exact division path. It must round as from_chars does: on doubles printed
+// to 16-19 digits, on decimals a unit of the 19th digit either side of the
+// midpoint between two neighbouring doubles, and on exact ties (between
+// 2^50 and 2^63 a tie has at most 19 digits, e.g. 4503599627370497.5), which
+// must go to the even neighbour.
+void ExpectParsesAsFromChars(const std::string& text) {
+  double want = 0;
+  ASSERT_EQ(std::from_chars(text.data(), text.data() + text.size(), want).ec, std::errc{}) << text;
+  const auto got = ParseJsonNumber(text);
+  ASSERT_TRUE(got.has_value()) << text;
+  ASSERT_EQ(std::bit_cast<uint64_t>(*got), std::bit_cast<uint64_t>(want)) << text;
+  double in_body = 0;  // inside a body, where the 16-byte window has room
+  ASSERT_EQ(ParseJsonNumberPrefix(text + ",0000000000000000]", &in_body), text.size()) << text;
+  ASSERT_EQ(std::bit_cast<uint64_t>(in_body), std::bit_cast<uint64_t>(want)) << text;
+}
+
+// n / 10^k as decimal text with k fraction digits ("123.45" for 12345, 2).
+std::string DecimalText(unsigned __int128 n, int k, bool negative) {
+  std::string digits;
+  do {
+    digits.insert(digits.begin(), char('0' + int(n % 10)));
+    n /= 10;
+  } while (n);
+  if (int(digits.size()) <= k) digits.insert(0, size_t(k + 1 - int(digits.size())), '0');
+  digits.insert(digits.end() - k, '.');
+  if (negative) digits.insert(digits.begin(), '-');
+  return digits;
+}
+
+TEST(JsonNumber, LongMantissasRoundAsFromCharsDoes) {
+  std::mt19937_64 rng(53);
+  std::uniform_real_distribution<double> magnitude(-7, 15);
+  char buf[64];
+  for (int i = 0; i < 100000; ++i) {
+    const double v = std::pow(10.0, magnitude(rng)) * (rng() % 2 ? -1 : 1);
+    for (int precision : {16, 17, 18, 19}) {
+      std::snprintf(buf, sizeof buf, "%.*f", std::max(1, precision - 1 - int(std::floor(std::log10(std::fabs(v))))), v);
+      ExpectParsesAsFromChars(buf);
+    }
+    // Near the midpoint of |v| and its upper neighbour: mid * 10^k, for the
+    // k that gives it 19 digits, truncated, and the integers around it.
+    int exponent = 0;
+    const double fraction = std::frexp(std::fabs(v), &exponent);  // |v| = fraction * 2^exponent
+    const uint64_t twice_mid = (uint64_t(std::ldexp(fraction, 53)) << 1) | 1;  // mid = twice_mid * 2^(exponent - 54)
+    const int k = 18 - int(std::floor(std::log10(std::fabs(v))));
+    if (k < 1 || k > 22) continue;
+    unsigned __int128 scaled = twice_mid;  // < 2^54 * 10^22 < 2^128
+    for (int j = 0; j < k; ++j) scaled *= 10;
+    const unsigned __int128 truncated = scaled >> (54 - exponent);  // exponent >= -23 here
+    for (int d = 0; d < 4; ++d) ExpectParsesAsFromChars(DecimalText(truncated - 1 + unsigned(d), k, v < 0));
+    if (::testing::Test::HasFailure()) return;
+  }
+  // Exact ties: odd multiples of half the spacing of doubles in
+  // [2^(e-1), 2^e), (2^53 + odd) * 2^(e-54), as decimals with at least one
+  // fraction digit (up to e = 60 they fit 19 digits).
+  for (int e = 50; e <= 62; ++e) {
+    for (int j = 0; j < 2000; ++j) {
+      const uint64_t tie = (uint64_t(1) << 53) | (rng() & ((uint64_t(1) << 53) - 1)) | 1;
+      unsigned __int128 n = tie;
+      int places = 1;
+      if (e < 54) {
+        places = 54 - e;  // tie / 2^places = tie * 5^places / 10^places
+        for (int q = 0; q < places; ++q) n *= 5;
+      } else {
+        n = (n << (e - 54)) * 10;
+      }
+      ExpectParsesAsFromChars(DecimalText(n, places, j % 2));
+    }
+  }
+  for (const char* text : {"9007199254740993.0", "9007199254740995.0", "4503599627370497.5", "4503599627370496.5",
+                           "2251799813685248.25", "2251799813685248.75", "1125899906842624.125", "-9007199254740993.00",
+                           "1844674407370955161.5", "0.1000000000000000055", "0.1000000000000000056",
+                           "1.000000000000000000", "9999999999999999999.0", "0.0000000000000000001"}) {
+    ExpectParsesAsFromChars(text);
   }
 }
 
