@@ -20,6 +20,7 @@
 #include <thread>
 #include <vector>
 
+#include "api/errors.h"
 #include "api/http_server.h"
 #include "api/service.h"
 #include "io/terrain_loader.h"
@@ -29,6 +30,8 @@
 #endif
 
 namespace {
+
+using terrain::api::PrintableText;
 
 constexpr std::string_view kUsage =
     "usage: terrain-server [--host 127.0.0.1] [--port 8080] [--threads N] [--max-points 1000000]\n"
@@ -197,23 +200,6 @@ void RaiseOpenFileLimit() {
   }
 }
 
-// A message as one printable line: a file name or manifest string holding a
-// newline, a NUL or a terminal escape is shown escaped, not obeyed.
-std::string PrintableLine(const std::string& s) {
-  std::string out;
-  for (const char ch : s) {
-    const unsigned char c = static_cast<unsigned char>(ch);
-    if (c >= 0x20 && c != 0x7f) {
-      out += ch;
-    } else {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "\\x%02x", c);
-      out += hex;
-    }
-  }
-  return out;
-}
-
 // Blocks the stop signals (SIGTERM, SIGINT, SIGHUP) in this thread and
 // ignores SIGPIPE; returns the set for sigwait. Call it before anything
 // starts a thread: threads inherit the mask, and OpenImageIO's decoding pool
@@ -243,7 +229,7 @@ terrain::LoadOptions MakeLoadOptions(const Options& options) {
     load.cache->SetFailureLogger([](const terrain::Status& s) {
       static std::atomic<uint64_t> failures{0};
       std::fprintf(stderr, "terrain-server: tile load failed (%llu so far): %s\n",
-                   static_cast<unsigned long long>(failures.fetch_add(1) + 1), PrintableLine(s.message()).c_str());
+                   static_cast<unsigned long long>(failures.fetch_add(1) + 1), PrintableText(s.message()).c_str());
     });
   }
   return load;
@@ -252,8 +238,8 @@ terrain::LoadOptions MakeLoadOptions(const Options& options) {
 // One line on standard error per loaded terrain.
 void LogLoaded(const std::vector<std::shared_ptr<const terrain::Terrain>>& terrains) {
   for (const auto& t : terrains) {
-    std::fprintf(stderr, "loaded terrain '%s' from %s: %lld x %lld samples%s\n", PrintableLine(t->name).c_str(),
-                 PrintableLine(t->manifest_path).c_str(), static_cast<long long>(t->surface.rows()),
+    std::fprintf(stderr, "loaded terrain '%s' from %s: %lld x %lld samples%s\n", PrintableText(t->name).c_str(),
+                 PrintableText(t->manifest_path).c_str(), static_cast<long long>(t->surface.rows()),
                  static_cast<long long>(t->surface.cols()),
                  t->surface.lazy() ? " (tiles validated, loaded on first use)" : "");
   }
@@ -280,7 +266,7 @@ void RunSignalLoop(const sigset_t& stop_signals, terrain::api::Service& service,
         std::fprintf(stderr, "terrain-server: SIGHUP: terrains reloaded\n");
       } else {
         std::fprintf(stderr, "terrain-server: SIGHUP: reload failed, previous terrains keep serving: %s\n",
-                     PrintableLine(status.message()).c_str());
+                     PrintableText(status.message()).c_str());
       }
       continue;
     }
@@ -317,7 +303,7 @@ int main(int argc, char** argv) {
 
   auto loaded = LoadAll(options.terrains, load);
   if (!loaded.ok()) {
-    std::fprintf(stderr, "terrain-server: %s\n", PrintableLine(loaded.status().message()).c_str());
+    std::fprintf(stderr, "terrain-server: %s\n", PrintableText(loaded.status().message()).c_str());
     return 1;
   }
   std::vector<std::shared_ptr<const terrain::Terrain>> terrains = std::move(loaded).value();
@@ -333,7 +319,7 @@ int main(int argc, char** argv) {
   std::string error;
   const int port = server.Bind(&error);
   if (port < 0) {
-    std::fprintf(stderr, "terrain-server: %s\n", PrintableLine(error).c_str());
+    std::fprintf(stderr, "terrain-server: %s\n", PrintableText(error).c_str());
     return 1;
   }
   PrintListening(options.http.host, port);

@@ -209,7 +209,7 @@ ApiResponse HandleOpenTopoData(const Terrain* terrain, std::string_view name, co
     }
     out += "],\"status\":\"OK\"}";
     if (tiles.failed()) {
-      const ApiError e = TileUnavailableError(tiles.first().message(), tiles.count());
+      const ApiError e = TileUnavailableError(tiles);
       return JsonAnswer(HttpStatusFor(e.code), "{\"error\":" + JsonQuote(e.message) + ",\"status\":\"SERVER_ERROR\"}");
     }
     return JsonAnswer(200, std::move(out), points.size());
@@ -276,7 +276,7 @@ ApiResponse HandleOpenElevation(const std::vector<const Terrain*>& geo_terrains,
     }
     out += "]}";
     if (tiles.failed()) {
-      const ApiError e = TileUnavailableError(tiles.first().message(), tiles.count());
+      const ApiError e = TileUnavailableError(tiles);
       return JsonAnswer(HttpStatusFor(e.code), "{\"error\":" + JsonQuote(e.message) + "}");
     }
     return JsonAnswer(200, std::move(out), points.size());

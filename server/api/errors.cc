@@ -4,6 +4,8 @@
 #include <cctype>
 #include <cstdio>
 
+#include "core/tile_cache.h"
+
 namespace terrain::api {
 
 namespace {
@@ -101,9 +103,39 @@ std::string JsonQuote(std::string_view s) {
   return out;
 }
 
-ApiError TileUnavailableError(const std::string& first_failure, size_t failures) {
-  std::string m = "a tile this request needs could not be loaded now (the request may be retried): " + first_failure;
-  if (failures > 1) m += " (" + std::to_string(failures) + " failed tile lookups in this request)";
+void AppendLogText(std::string_view text, char* out, size_t capacity, size_t* length) {
+  static constexpr char kHex[] = "0123456789abcdef";
+  size_t n = *length;
+  for (const char ch : text) {
+    const unsigned char c = static_cast<unsigned char>(ch);
+    if (c >= 0x20 && c != 0x7f && c != '\\') {
+      if (n + 1 > capacity) break;
+      out[n++] = ch;
+    } else {
+      if (n + 4 > capacity) break;
+      out[n++] = '\\';
+      out[n++] = 'x';
+      out[n++] = kHex[c >> 4];
+      out[n++] = kHex[c & 15];
+    }
+  }
+  *length = n;
+}
+
+std::string PrintableText(std::string_view text) {
+  std::string out(text.size() * 4, '\0');
+  size_t length = 0;
+  AppendLogText(text, out.data(), out.size(), &length);
+  out.resize(length);
+  return out;
+}
+
+ApiError TileUnavailableError(const TileFailureScope& failures) {
+  // No failure recorded: the query met a tile whose load failed before this
+  // request began (the cache keeps the failure for a while).
+  std::string m = "a tile this request needs could not be loaded now (the request may be retried): " +
+                  (failures.failed() ? failures.first().message() : std::string("the tile under this point"));
+  if (failures.count() > 1) m += " (" + std::to_string(failures.count()) + " failed tile lookups in this request)";
   return {ErrorCode::kTileUnavailable, std::move(m)};
 }
 

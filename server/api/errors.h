@@ -9,6 +9,10 @@
 
 #include "api/api_types.h"
 
+namespace terrain {
+class TileFailureScope;  // core/tile_cache.h
+}  // namespace terrain
+
 namespace terrain::api {
 
 enum class ErrorCode {
@@ -45,12 +49,22 @@ ApiResponse ErrorResponse(const ApiError& error);
 // (413 from the body limit, 400 from a malformed request line, ...).
 ApiError ErrorForLibraryStatus(int status, size_t max_body_bytes);
 
-// 503 tile_unavailable: `first_failure` is the first failed load's message
-// (it names the file); `failures` how many tile lookups failed in the request.
-ApiError TileUnavailableError(const std::string& first_failure, size_t failures);
+// 503 tile_unavailable for the tile loads `failures` recorded: the message
+// names the first failed file and says how many lookups failed.
+ApiError TileUnavailableError(const TileFailureScope& failures);
 
 // `s` quoted as a JSON string (with escapes), for messages and answers.
 std::string JsonQuote(std::string_view s);
+
+// Appends `text` to out[*length..capacity) with control bytes, DEL and '\'
+// as \xNN, stopping (never splitting an escape) where the next would not fit.
+// For log lines: request paths arrive percent-decoded, methods the library
+// refused are whatever the client sent, and file names and manifest strings
+// are anyone's; "%0A" or "%1B[31m" would forge a line or reach a terminal.
+void AppendLogText(std::string_view text, char* out, size_t capacity, size_t* length);
+
+// `text` escaped as AppendLogText does, whole: one printable line.
+std::string PrintableText(std::string_view text);
 
 // ASCII case-insensitive equality (header values, media types).
 bool EqualsIgnoreCase(std::string_view a, std::string_view b);

@@ -182,7 +182,7 @@ ApiResponse Guard(const ApiRequest& request, Fn&& fn) {
     // profile, raycast) makes the whole answer 503, as a batch of heights.
     TileFailureScope tiles;
     ApiResponse r = fn(ParseObject(request.body));
-    if (tiles.failed()) return ErrorResponse(TileUnavailableError(tiles.first().message(), tiles.count()));
+    if (tiles.failed()) return ErrorResponse(TileUnavailableError(tiles));
     return r;
   } catch (const BodyError& e) {
     return ErrorResponse(e.error);

@@ -352,7 +352,7 @@ ApiResponse Service::Handle(const ApiRequest& request) {
       TileFailureScope tiles;
       response = Dispatch(Snapshot(), route, name, request);
       if (tiles.failed() && response.status < 500) {
-        response = ErrorResponse(TileUnavailableError(tiles.first().message(), tiles.count()));
+        response = ErrorResponse(TileUnavailableError(tiles));
       }
     }
   } catch (const std::bad_alloc&) {
@@ -373,34 +373,6 @@ void Service::RecordLibraryAnswer(std::string_view method, std::string_view path
   metrics_.Record(MatchRoute(path, method, &name, &allowed), status, 0, 0);
   Log(method, path, status, 0, 0);
 }
-
-namespace {
-
-// Appends `text` to out[*length..capacity) with control bytes, DEL and '\'
-// as \xNN, stopping (never splitting an escape) where the next would not fit.
-// Request paths arrive percent-decoded, and methods the library refused are
-// whatever the client sent: "%0A" or "%1B[31m" would forge a log line or
-// reach a terminal.
-void AppendLogText(std::string_view text, char* out, size_t capacity, size_t* length) {
-  static constexpr char kHex[] = "0123456789abcdef";
-  size_t n = *length;
-  for (const char ch : text) {
-    const unsigned char c = static_cast<unsigned char>(ch);
-    if (c >= 0x20 && c != 0x7f && c != '\\') {
-      if (n + 1 > capacity) break;
-      out[n++] = ch;
-    } else {
-      if (n + 4 > capacity) break;
-      out[n++] = '\\';
-      out[n++] = 'x';
-      out[n++] = kHex[c >> 4];
-      out[n++] = kHex[c & 15];
-    }
-  }
-  *length = n;
-}
-
-}  // namespace
 
 void Service::Log(std::string_view method, std::string_view path, int status, size_t points, uint64_t micros) {
   if (config_.access_log == nullptr) return;
@@ -585,8 +557,7 @@ ApiResponse Service::HandleHeight(const Entry& entry, const ApiRequest& request)
   switch (q.status) {
     case QueryStatus::kOk: break;
     case QueryStatus::kUnavailable:
-      return ErrorResponse(TileUnavailableError(
-          tiles.failed() ? tiles.first().message() : std::string("the tile under this point"), tiles.count()));
+      return ErrorResponse(TileUnavailableError(tiles));
     case QueryStatus::kOutOfBounds: {
       const Bounds b = surface.bounds();
       std::string m = "(" + JsonNumberText(*p.x) + ", " + JsonNumberText(*p.z) + ") is outside terrain " +
@@ -705,7 +676,7 @@ ApiResponse Service::HandleHeights(const Entry& entry, const ApiRequest& request
     // (503): a NaN there would read as "no data", which is not true.
     TileFailureScope tiles;
     surface.Heights(points, {reinterpret_cast<double*>(r.body.data()), points.size()});
-    if (tiles.failed()) return ErrorResponse(TileUnavailableError(tiles.first().message(), tiles.count()));
+    if (tiles.failed()) return ErrorResponse(TileUnavailableError(tiles));
     r.points = points.size();
     return r;
   }
@@ -736,7 +707,7 @@ ApiResponse Service::HandleHeights(const Entry& entry, const ApiRequest& request
   scratch.heights.resize(n);
   TileFailureScope tiles;  // as in the binary form: any unavailable tile -> 503 for the batch
   surface.Heights(scratch.points, scratch.heights);
-  if (tiles.failed()) return ErrorResponse(TileUnavailableError(tiles.first().message(), tiles.count()));
+  if (tiles.failed()) return ErrorResponse(TileUnavailableError(tiles));
   std::string body;
   // 24 characters is the longest shortest-round-trip double, plus a comma.
   body.reserve(n * 25 + 16);

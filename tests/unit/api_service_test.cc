@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "api/errors.h"
 #include "api/openapi.h"
 #include "api/service.h"
 
@@ -404,6 +405,33 @@ TEST(Reload, ReadersDuringReloadsSeeOneWholeSet) {
   for (auto& t : readers) t.join();
   EXPECT_EQ(bad.load(), 0);
   EXPECT_EQ(HeightOf(service, "a"), 200);
+}
+
+// Log lines (the access log's method and path, the server's messages about
+// files and manifests): control bytes, DEL and '\' become \xNN, and a cap
+// stops before an escape that would not fit whole.
+TEST(LogText, EscapesWhatCouldForgeALineAndNeverSplitsAnEscape) {
+  EXPECT_EQ(PrintableText("plain /v1/terrains/demo"), "plain /v1/terrains/demo");
+  EXPECT_EQ(PrintableText(std::string("a\nforged\x1b[31m\\\x7f\0z", 17)), "a\\x0aforged\\x1b[31m\\x5c\\x7f\\x00z");
+  EXPECT_EQ(PrintableText("h\xc3\xb6he"), "h\xc3\xb6he");  // UTF-8 stays readable
+  // "ab\ncd\n" escaped is "ab\x0acd\x0a"; a cut may fall only between whole
+  // characters or escapes, and takes as many as fit.
+  const std::string whole = "ab\\x0acd\\x0a";
+  constexpr size_t kBoundaries[] = {0, 1, 2, 6, 7, 8, 12};
+  for (size_t capacity = 0; capacity <= 13; ++capacity) {
+    char out[16];
+    size_t length = 0;
+    AppendLogText("ab\ncd\n", out, capacity, &length);
+    size_t want = 0;
+    for (const size_t b : kBoundaries) want = b <= capacity ? b : want;
+    EXPECT_EQ(std::string(out, length), whole.substr(0, want)) << "capacity " << capacity;
+  }
+  // Appending continues where the text so far ends.
+  char out[32];
+  size_t length = 3;
+  std::memcpy(out, "GET", 3);
+  AppendLogText(" /x\t", out, sizeof out, &length);
+  EXPECT_EQ(std::string(out, length), "GET /x\\x09");
 }
 
 }  // namespace
