@@ -81,15 +81,8 @@ double HeightAt(const Terrain& t, double lat, double lon, Interpolation method) 
   return q.status == QueryStatus::kOk ? q.height : std::nan("");
 }
 
-bool IsJsonBody(std::string_view content_type) {
-  std::string media(content_type.substr(0, content_type.find(';')));
-  while (!media.empty() && media.back() == ' ') media.pop_back();
-  for (char& c : media) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return media.empty() || media == "application/json";
-}
-
 json ParseBody(const ApiRequest& request) {
-  if (!IsJsonBody(request.content_type)) throw CompatError{"The request body must be application/json."};
+  if (!IsJsonMediaType(request.content_type)) throw CompatError{"The request body must be application/json."};
   json body = json::parse(request.body.begin(), request.body.end(), nullptr, /*allow_exceptions=*/false);
   if (body.is_discarded() || !body.is_object()) throw CompatError{"The request body must be a JSON object."};
   return body;

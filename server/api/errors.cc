@@ -130,6 +130,18 @@ std::string PrintableText(std::string_view text) {
   return out;
 }
 
+std::string_view MediaType(std::string_view content_type) {
+  std::string_view t = content_type.substr(0, content_type.find(';'));
+  while (!t.empty() && t.back() == ' ') t.remove_suffix(1);
+  while (!t.empty() && t.front() == ' ') t.remove_prefix(1);
+  return t;
+}
+
+bool IsJsonMediaType(std::string_view content_type) {
+  const std::string_view media = MediaType(content_type);
+  return media.empty() || EqualsIgnoreCase(media, "application/json");
+}
+
 ApiError TileUnavailableError(const TileFailureScope& failures) {
   // No failure recorded: the query met a tile whose load failed before this
   // request began (the cache keeps the failure for a while).

@@ -69,6 +69,13 @@ std::string PrintableText(std::string_view text);
 // ASCII case-insensitive equality (header values, media types).
 bool EqualsIgnoreCase(std::string_view a, std::string_view b);
 
+// A Content-Type's media type: before any ';' parameters, spaces trimmed.
+std::string_view MediaType(std::string_view content_type);
+
+// A body the JSON routes take: application/json in any case, with any
+// parameters, or no Content-Type at all (curl -d without -H).
+bool IsJsonMediaType(std::string_view content_type);
+
 // The length of the well-formed UTF-8 sequence starting at s[at] (Unicode
 // table 3-7: no overlong forms, no surrogates, nothing past U+10FFFF), or 0.
 size_t Utf8SequenceLength(std::string_view s, size_t at);

@@ -30,11 +30,7 @@ struct BodyError {
 [[noreturn]] void Missing(const std::string& message) { throw BodyError{{ErrorCode::kMissingParameter, message}}; }
 
 std::optional<ApiError> CheckJsonType(std::string_view content_type) {
-  const size_t semi = content_type.find(';');
-  std::string media(content_type.substr(0, semi));
-  while (!media.empty() && media.back() == ' ') media.pop_back();
-  for (char& c : media) c = char(std::tolower(static_cast<unsigned char>(c)));
-  if (media.empty() || media == "application/json") return std::nullopt;
+  if (IsJsonMediaType(content_type)) return std::nullopt;
   return ApiError{ErrorCode::kUnsupportedMediaType,
                   "this route takes application/json, got " + JsonQuote(content_type) +
                       " (with curl, add -H 'Content-Type: application/json')"};

@@ -118,14 +118,6 @@ std::string AllowedMethods(size_t first) {
   return allow;
 }
 
-std::string_view MediaType(std::string_view content_type) {
-  const size_t semi = content_type.find(';');
-  std::string_view t = content_type.substr(0, semi);
-  while (!t.empty() && t.back() == ' ') t.remove_suffix(1);
-  while (!t.empty() && t.front() == ' ') t.remove_prefix(1);
-  return t;
-}
-
 ApiResponse JsonResponse(std::string body, size_t points = 0) {
   ApiResponse r;
   r.body = std::move(body);

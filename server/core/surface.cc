@@ -1,6 +1,7 @@
 #include "core/surface.h"
 
 #include "core/heights_avx2.h"
+#include "core/text.h"
 
 #include <algorithm>
 #include <bit>
@@ -320,12 +321,6 @@ decltype(auto) DispatchSample(SampleType type, bool normalize, Fn&& fn) {
   return fn.template operator()<float, false>();
 }
 
-std::string FormatRaw(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
 }  // namespace
 
 std::array<double, 3> FaceNormalFromSlopes(double dy_ds, double dy_dt, double spacing_x, double spacing_z) {
@@ -362,8 +357,8 @@ Status ValidateSpec(const SurfaceSpec& spec, size_t tile_slots, int64_t* rows_ou
   const TileLayout& L = spec.layout;
   const GridFrame& f = spec.frame;
   if (!(f.spacing_x > 0 && std::isfinite(f.spacing_x) && f.spacing_z > 0 && std::isfinite(f.spacing_z))) {
-    return InvalidArgument("cell spacing must be a finite number > 0, got " + FormatRaw(f.spacing_x) +
-                           ", " + FormatRaw(f.spacing_z));
+    return InvalidArgument("cell spacing must be a finite number > 0, got " + ExactNumberText(f.spacing_x) +
+                           ", " + ExactNumberText(f.spacing_z));
   }
   if (!std::isfinite(f.origin_x) || !std::isfinite(f.origin_z)) {
     return InvalidArgument("origin must be finite");
@@ -717,8 +712,8 @@ Status Surface::CheckHeightRange() const {
   // Interpolation subtracts corner heights: their spread must be a finite
   // double too, or heights come out inf or NaN (a scale of 1e308).
   if (std::isnan(min_height_) || std::isfinite(max_height_ - min_height_)) return Status::Ok();
-  return InvalidArgument("height.scale and height.offset take the samples to " + FormatRaw(min_height_) + " .. " +
-                         FormatRaw(max_height_) + ", past what doubles can interpolate; use a smaller height.scale");
+  return InvalidArgument("height.scale and height.offset take the samples to " + ExactNumberText(min_height_) + " .. " +
+                         ExactNumberText(max_height_) + ", past what doubles can interpolate; use a smaller height.scale");
 }
 
 void Surface::ComputeLazyHeightRange() {

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <limits>
 
+#include "core/text.h"
+
 namespace terrain {
 namespace {
 
@@ -68,11 +70,6 @@ uint64_t MinActiveEpoch() {
 
 bool SameRaw(double a, double b) { return a == b || (a != a && b != b); }
 
-std::string FormatRaw(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
 
 }  // namespace
 
@@ -132,7 +129,7 @@ Status CheckEdgeSeam(int w, int h, int r, int c, const Tile& here, const Tile& o
                                   std::to_string(int64_t(r) * (h - 1) + i) + ", col " +
                                   std::to_string(int64_t(c + 1) * (w - 1)) + "), tile sample (row " +
                                   std::to_string(i) + ", col " + std::to_string(w - 1) + ") vs (row " +
-                                  std::to_string(i) + ", col 0): " + FormatRaw(a) + " vs " + FormatRaw(b));
+                                  std::to_string(i) + ", col 0): " + ExactNumberText(a) + " vs " + ExactNumberText(b));
       }
     }
   } else {
@@ -144,7 +141,7 @@ Status CheckEdgeSeam(int w, int h, int r, int c, const Tile& here, const Tile& o
                                   std::to_string(int64_t(r + 1) * (h - 1)) + ", col " +
                                   std::to_string(int64_t(c) * (w - 1) + j) + "), tile sample (row " +
                                   std::to_string(h - 1) + ", col " + std::to_string(j) + ") vs (row 0, col " +
-                                  std::to_string(j) + "): " + FormatRaw(a) + " vs " + FormatRaw(b));
+                                  std::to_string(j) + "): " + ExactNumberText(a) + " vs " + ExactNumberText(b));
       }
     }
   }
@@ -158,7 +155,7 @@ Status CheckCornerSeam(int w, int h, int r, int c, int k, const Tile& north, con
   if (!SameRaw(a, b)) {
     return FailedPrecondition(north.label() + " and " + south.label() +
                               " disagree on their shared corner at world sample (row " + std::to_string(world_row) +
-                              ", col " + std::to_string(world_col) + "): " + FormatRaw(a) + " vs " + FormatRaw(b));
+                              ", col " + std::to_string(world_col) + "): " + ExactNumberText(a) + " vs " + ExactNumberText(b));
   }
   return Status::Ok();
 }

@@ -17,6 +17,7 @@
 #include <geotiff/xtiffio.h>
 #include <tiffio.h>
 
+#include "core/text.h"
 #include "io/file_check.h"
 #include "io/hgt_folder.h"
 
@@ -173,11 +174,6 @@ class GeoTiffFile {
   GTIF* gtif_ = nullptr;
 };
 
-std::string Num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
 
 // GDAL_NODATA text -> a value; nullopt for "nan" (NaN floats are holes already).
 Status ParseNodata(const std::string& path, const std::string& text, std::optional<double>* out) {
@@ -270,7 +266,7 @@ Status ReadTransform(const std::string& path, const GeoTiffFile& f, GeoTiffInfo*
   for (double v : {ti, tj, tx, ty, sx, sy}) {
     if (!std::isfinite(v)) return InvalidArgument(path + ": georeference tags hold a non-finite number");
   }
-  if (!(sx > 0)) return InvalidArgument(path + ": x pixel scale must be > 0, got " + Num(sx));
+  if (!(sx > 0)) return InvalidArgument(path + ": x pixel scale must be > 0, got " + ExactNumberText(sx));
   if (sy == 0) return InvalidArgument(path + ": y pixel scale must not be 0");
 
   // Pixel (0, 0)'s sample: its centre for PixelIsArea (raster space puts
@@ -291,15 +287,11 @@ Status ReadTransform(const std::string& path, const GeoTiffFile& f, GeoTiffInfo*
   return Status::Ok();
 }
 
-std::string Lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char ch) { return char(std::tolower(ch)); });
-  return s;
-}
 
 }  // namespace
 
 bool IsGeoTiffPath(const std::string& path) {
-  const std::string ext = Lower(fs::path(path).extension().string());
+  const std::string ext = LowerAscii(fs::path(path).extension().string());
   return ext == ".tif" || ext == ".tiff";
 }
 

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/text.h"
 #include "io/file_check.h"
 
 namespace terrain {
@@ -21,14 +22,10 @@ constexpr std::uintmax_t kOneArcSecondBytes = 2ull * kOneArcSecond * kOneArcSeco
 constexpr std::uintmax_t kThreeArcSecondBytes = 2ull * kThreeArcSecond * kThreeArcSecond;
 constexpr double kSrtmVoid = -32768.0;
 
-std::string Lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char ch) { return char(std::tolower(ch)); });
-  return s;
-}
 
 // By name alone: an entry named like a tile that is not a readable file (a
 // dangling link, a FIFO) is then an error naming it, not a silent hole.
-bool IsHgtFile(const fs::directory_entry& entry) { return Lower(entry.path().extension().string()) == ".hgt"; }
+bool IsHgtFile(const fs::directory_entry& entry) { return LowerAscii(entry.path().extension().string()) == ".hgt"; }
 
 // The folder's own name, also for "data/srtm/", "." and "..".
 std::string FolderName(const std::string& folder) {

@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/text.h"
 #include "io/file_check.h"
 
 namespace terrain {
@@ -453,8 +454,7 @@ Result<Manifest> ReadManifest(const std::string& path) {
 }
 
 bool IsRawPath(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return char(std::tolower(ch)); });
+  const std::string ext = LowerAscii(fs::path(path).extension().string());
   return ext == ".raw" || ext == ".r16" || ext == ".r32" || ext == ".bin" || ext == ".hgt";
 }
 

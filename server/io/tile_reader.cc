@@ -21,6 +21,7 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include "core/text.h"
 #include "io/file_check.h"
 
 namespace terrain {
@@ -227,8 +228,7 @@ const std::map<std::string, std::string>& ImageReadersByExtension() {
 // Keeps RGBA values as stored: by default OIIO premultiplies colour by alpha,
 // which would change the height channel of an image with alpha.
 Status OpenHeightImage(const std::string& path, std::unique_ptr<OIIO::ImageInput>* out) {
-  std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return char(std::tolower(ch)); });
+  const std::string ext = LowerAscii(fs::path(path).extension().string());
   const auto& readers = ImageReadersByExtension();
   const auto reader = ext.size() > 1 ? readers.find(ext.substr(1)) : readers.end();
   auto in = reader != readers.end() ? OIIO::ImageInput::create(reader->second) : nullptr;
