@@ -43,14 +43,18 @@ using terrain::api::Service;
 // The demo terrain's local bounds (bench/http/run.sh's OURS_BOUNDS).
 constexpr double kMinX = -14304, kMaxX = 14304, kMinZ = -14800, kMaxZ = 14800;
 
-std::vector<Point2> RandomPoints(size_t n) {
+std::vector<Point2> RandomPoints(size_t n, bool rounded = true) {
   std::mt19937_64 rng(1);
   std::uniform_real_distribution<double> ux(kMinX, kMaxX), uz(kMinZ, kMaxZ);
   std::vector<Point2> points(n);
   for (Point2& p : points) {
-    // Rounded to the three decimals the JSON body carries, so both forms ask the same.
-    p.x = std::round(ux(rng) * 1000) / 1000;
-    p.z = std::round(uz(rng) * 1000) / 1000;
+    p.x = ux(rng);
+    p.z = uz(rng);
+    if (rounded) {
+      // To the three decimals the JSON body carries, so both forms ask the same.
+      p.x = std::round(p.x * 1000) / 1000;
+      p.z = std::round(p.z * 1000) / 1000;
+    }
   }
   return points;
 }
@@ -152,6 +156,7 @@ struct BodyLayout {
   const char* pair;  // printf format of one pair, x then z
   const char* separator;
   const char* tail;
+  bool computed = false;  // unrounded doubles in their shortest form (pair: "%s"), as a tool computing positions sends
 };
 constexpr BodyLayout kLayouts[] = {
     {"compact %.3f (batch-load)", "{\"points\":[", "[%.3f,%.3f]", ",", "]}"},
@@ -159,6 +164,7 @@ constexpr BodyLayout kLayouts[] = {
     {"compact %.6e", "{\"points\":[", "[%.6e,%.6e]", ",", "]}"},
     {"pretty, \\n  [ x , z ]", "{\n \"points\" : [\n  ", "[ %.3f , %.3f ]", ",\n  ", "\n ]\n}"},
     {"compact %.17g", "{\"points\":[", "[%.17g,%.17g]", ",", "]}"},
+    {"Python json.dumps of computed doubles", "{\"points\": [", "[%s, %s]", ", ", "]}", true},
 };
 
 std::string LayoutBody(const std::vector<Point2>& points, const BodyLayout& layout) {
@@ -166,7 +172,15 @@ std::string LayoutBody(const std::vector<Point2>& points, const BodyLayout& layo
   char buf[96];
   for (size_t i = 0; i < points.size(); ++i) {
     if (i) body += layout.separator;
-    const int n = std::snprintf(buf, sizeof buf, layout.pair, points[i].x, points[i].z);
+    int n = 0;
+    if (layout.computed) {
+      char x[32] = {}, z[32] = {};  // shortest round-trip digits, as Python's repr writes them
+      std::to_chars(x, x + sizeof x - 1, points[i].x);
+      std::to_chars(z, z + sizeof z - 1, points[i].z);
+      n = std::snprintf(buf, sizeof buf, layout.pair, x, z);
+    } else {
+      n = std::snprintf(buf, sizeof buf, layout.pair, points[i].x, points[i].z);
+    }
     body.append(buf, size_t(n));
   }
   body += layout.tail;
@@ -176,9 +190,10 @@ std::string LayoutBody(const std::vector<Point2>& points, const BodyLayout& layo
 void BM_ParsePointsJsonLayouts(benchmark::State& state) {
   constexpr size_t kPoints = 100000;
   const BodyLayout& layout = kLayouts[state.range(0)];
-  // %.17g and %.6e write other numbers than the three decimals; the points
-  // are the same draw, so only the text differs.
-  const std::string body = LayoutBody(RandomPoints(kPoints), layout);
+  // The same draw of points in every layout; %.17g and %.6e write other
+  // digits of them than the three decimals, and the last layout the
+  // unrounded doubles.
+  const std::string body = LayoutBody(RandomPoints(kPoints, !layout.computed), layout);
   std::vector<Point2> out;
   for (auto _ : state) {
     auto error = terrain::api::ParsePointsJson(body, kPoints, out, nullptr, 1);

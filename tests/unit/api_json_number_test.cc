@@ -120,9 +120,10 @@ TEST(JsonNumber, FastPathAgreesWithFromCharsOnTypicalCoordinates) {
 // mantissa above 2^53) and a negative power of ten up to 10^-22 take the
 // exact division path. It must round as from_chars does: on doubles printed
 // to 16-19 digits, on decimals a unit of the 19th digit either side of the
-// midpoint between two neighbouring doubles, and on exact ties (between
-// 2^50 and 2^63 a tie has at most 19 digits, e.g. 4503599627370497.5), which
-// must go to the even neighbour.
+// midpoint between two neighbouring doubles, and on exact ties, which must
+// go to the even neighbour (from 2^50 to 2^60 a tie written with a fraction
+// digit has at most 19 digits, e.g. 4503599627370497.5; the ties below and
+// above that range take from_chars).
 void ExpectParsesAsFromChars(const std::string& text) {
   double want = 0;
   ASSERT_EQ(std::from_chars(text.data(), text.data() + text.size(), want).ec, std::errc{}) << text;
@@ -172,7 +173,7 @@ TEST(JsonNumber, LongMantissasRoundAsFromCharsDoes) {
   }
   // Exact ties: odd multiples of half the spacing of doubles in
   // [2^(e-1), 2^e), (2^53 + odd) * 2^(e-54), as decimals with at least one
-  // fraction digit (up to e = 60 they fit 19 digits).
+  // fraction digit.
   for (int e = 50; e <= 62; ++e) {
     for (int j = 0; j < 2000; ++j) {
       const uint64_t tie = (uint64_t(1) << 53) | (rng() & ((uint64_t(1) << 53) - 1)) | 1;
