@@ -265,17 +265,26 @@ alignas(16) constexpr uint8_t kKeepFrom[32] = {0,    0,    0,    0,    0,    0, 
                                                0,    0,    0,    0,    0,    0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF,
                                                0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF};
 
+// Sixteen digit values (0-9, a byte each) as two integers of eight digits,
+// in lanes 0 and 1: pairs, fours, then eights (the first of two is the
+// higher in the text).
+[[gnu::target("sse4.1"), gnu::always_inline]] inline __m128i DigitEights(__m128i digits) {
+  const __m128i pairs = _mm_maddubs_epi16(digits, _mm_set1_epi16(0x010A));
+  const __m128i fours = _mm_madd_epi16(pairs, _mm_set1_epi32(0x00010064));
+  return _mm_madd_epi16(_mm_packus_epi32(fours, fours), _mm_set1_epi32(0x00012710));
+}
+
 // text[first, last) (1-16 bytes, the 16 before `last` readable) as
 // -?(0|[1-9][0-9]*)(\.[0-9]+)?: true with its digits as an integer, the
 // count of those after the point, and the sign; false for anything else,
 // which the general parser then decides.
-struct ShortDecimal {
-  double mantissa;  // exact
+struct Decimal {
+  uint64_t mantissa;
   unsigned fraction_digits;
   bool negative;
 };
 [[gnu::target("sse4.1"), gnu::always_inline]] inline bool ReadShortDecimal(const char* first, const char* last,
-                                                                                 ShortDecimal* out) {
+                                                                                 Decimal* out) {
   const unsigned length = unsigned(last - first);
   const __m128i text = _mm_loadu_si128(reinterpret_cast<const __m128i*>(last - 16));
   const __m128i digits = _mm_sub_epi8(text, _mm_set1_epi8('0'));
@@ -298,13 +307,10 @@ struct ShortDecimal {
   const __m128i values = _mm_and_si128(_mm_and_si128(digits, is_digit), keep);  // 0-9, zeros elsewhere
   const __m128i packed = _mm_shuffle_epi8(
       values, _mm_load_si128(reinterpret_cast<const __m128i*>(kPointClosingShuffles.at[point_at])));
-  // Pairs, fours, then eights of digits (the first of two is the higher in the text).
-  const __m128i pairs = _mm_maddubs_epi16(packed, _mm_set1_epi16(0x010A));
-  const __m128i fours = _mm_madd_epi16(pairs, _mm_set1_epi32(0x00010064));
-  const __m128i eights = _mm_madd_epi16(_mm_packus_epi32(fours, fours), _mm_set1_epi32(0x00012710));
+  const __m128i eights = DigitEights(packed);
   const uint64_t mantissa = uint64_t(uint32_t(_mm_cvtsi128_si32(eights))) * 100000000u +
                             uint32_t(_mm_extract_epi32(eights, 1));
-  out->mantissa = double(int64_t(mantissa));
+  out->mantissa = mantissa;
   out->fraction_digits = point ? 15 - point_at : 0;
   out->negative = negative;
   return true;
@@ -315,14 +321,87 @@ struct ShortDecimal {
 [[gnu::target("sse4.1")]] bool ParseShortDecimalPairSse41(const char* x_first, const char* x_last,
                                                                    const char* z_first, const char* z_last,
                                                                    double* x, double* z) {
-  ShortDecimal a, b;
+  Decimal a, b;
   if (!ReadShortDecimal(x_first, x_last, &a) || !ReadShortDecimal(z_first, z_last, &b)) return false;
-  const __m128d quotients = _mm_div_pd(_mm_set_pd(b.mantissa, a.mantissa),
+  const __m128d quotients = _mm_div_pd(_mm_set_pd(double(int64_t(b.mantissa)), double(int64_t(a.mantissa))),
                                        _mm_set_pd(kExactPowersOfTen[b.fraction_digits], kExactPowersOfTen[a.fraction_digits]));
   const __m128i signs = _mm_set_epi64x(int64_t(uint64_t(b.negative) << 63), int64_t(uint64_t(a.negative) << 63));
   const __m128d signed_quotients = _mm_or_pd(quotients, _mm_castsi128_pd(signs));
   _mm_storel_pd(x, signed_quotients);
   _mm_storeh_pd(z, signed_quotients);
+  return true;
+}
+
+// text[first, last) (17-32 bytes, the 32 before `last` readable) as
+// -?(0|[1-9][0-9]*)(\.[0-9]+)? with at most 19 digits (a double printed in
+// full): true with its digits as an integer, the count of those after the
+// point, and the sign; false for anything else, which the general parser
+// then decides. ReadShortDecimal over two windows: the point is closed in
+// whichever holds it (in the later one, the earlier one's last byte moves
+// over into it), and the digits then stand together at the end, at most
+// three of them in the earlier window.
+[[gnu::target("sse4.1"), gnu::always_inline]] inline bool ReadLongDecimal(const char* first, const char* last,
+                                                                                Decimal* out) {
+  const unsigned length = unsigned(last - first);
+  const __m128i early_text = _mm_loadu_si128(reinterpret_cast<const __m128i*>(last - 32));
+  const __m128i late_text = _mm_loadu_si128(reinterpret_cast<const __m128i*>(last - 16));
+  const __m128i early_digits = _mm_sub_epi8(early_text, _mm_set1_epi8('0'));
+  const __m128i late_digits = _mm_sub_epi8(late_text, _mm_set1_epi8('0'));
+  const __m128i early_is_digit = _mm_cmpeq_epi8(_mm_min_epu8(early_digits, _mm_set1_epi8(9)), early_digits);
+  const __m128i late_is_digit = _mm_cmpeq_epi8(_mm_min_epu8(late_digits, _mm_set1_epi8(9)), late_digits);
+  const uint32_t digit_bits =
+      uint32_t(_mm_movemask_epi8(early_is_digit)) | (uint32_t(_mm_movemask_epi8(late_is_digit)) << 16);
+  const uint32_t point_bits = uint32_t(_mm_movemask_epi8(_mm_cmpeq_epi8(early_text, _mm_set1_epi8('.')))) |
+                              (uint32_t(_mm_movemask_epi8(_mm_cmpeq_epi8(late_text, _mm_set1_epi8('.')))) << 16);
+  const bool negative = *first == '-';
+  // Bit k stands for byte k of the 32; the number's bytes are the last `length`.
+  const uint32_t number = uint32_t(0xFFFFFFFFull << (32 - length + unsigned(negative)));  // without the sign
+  const uint32_t point = point_bits & number;
+  if ((point & (point - 1)) != 0 || (digit_bits & number) != (number & ~point)) return false;
+  const unsigned start = unsigned(std::countr_zero(number));               // the first digit, <= 16
+  const unsigned point_at = point ? unsigned(std::countr_zero(point)) : 32;  // 32: no point
+  if (point_at == start || point_at == 31) return false;
+  if (first[negative] == '0' && start + 1 < point_at) return false;
+  if (32 - start - (point ? 1 : 0) > 19) return false;  // more digits than 64 bits hold
+  const __m128i keep = _mm_loadu_si128(reinterpret_cast<const __m128i*>(kKeepFrom + 16 - start));
+  const __m128i early_values = _mm_and_si128(_mm_and_si128(early_digits, early_is_digit), keep);
+  const __m128i late_values = _mm_and_si128(late_digits, late_is_digit);
+  // A point in the late window: the early one moves on a byte (the closing
+  // shuffle of a point at 15) and its last byte goes to the late one's first.
+  const bool late_point = point_at >= 16 && point_at < 32;
+  const unsigned early_close = point_at < 16 ? point_at : late_point ? 15 : 16;
+  const unsigned late_close = late_point ? point_at - 16 : 16;
+  const __m128i carry = _mm_and_si128(_mm_srli_si128(early_values, 15), _mm_set1_epi8(late_point ? -1 : 0));
+  const __m128i early = _mm_shuffle_epi8(
+      early_values, _mm_load_si128(reinterpret_cast<const __m128i*>(kPointClosingShuffles.at[early_close])));
+  const __m128i late = _mm_or_si128(
+      _mm_shuffle_epi8(late_values, _mm_load_si128(reinterpret_cast<const __m128i*>(kPointClosingShuffles.at[late_close]))),
+      carry);
+  // The late window's two eights of digits, and the early window's second
+  // (its first is zero: at most 19 digits, ending at byte 31).
+  const __m128i late_eights = DigitEights(late);
+  const uint64_t late_value = uint64_t(uint32_t(_mm_cvtsi128_si32(late_eights))) * 100000000u +
+                              uint32_t(_mm_extract_epi32(late_eights, 1));
+  out->mantissa = uint64_t(uint32_t(_mm_extract_epi32(DigitEights(early), 1))) * 10000000000000000u + late_value;
+  out->fraction_digits = point ? 31 - point_at : 0;
+  out->negative = negative;
+  return true;
+}
+
+// One number of 1-32 bytes (the 32 before `last` readable) by the vector
+// reads, as the general parser would parse it; false where they cannot.
+[[gnu::target("sse4.1")]] bool ParseDecimalSpanSse41(const char* first, const char* last, double* value) {
+  Decimal d;
+  if (!(last - first <= 16 ? ReadShortDecimal(first, last, &d) : ReadLongDecimal(first, last, &d))) return false;
+  double magnitude;
+  if (d.fraction_digits == 0) {
+    magnitude = double(d.mantissa);  // the conversion rounds correctly
+  } else if (d.mantissa < (uint64_t(1) << 53)) {
+    magnitude = double(d.mantissa) / kExactPowersOfTen[d.fraction_digits];  // both exact: Clinger's step
+  } else {
+    magnitude = DivideByPowerOfTen(d.mantissa, int(d.fraction_digits));
+  }
+  *value = std::bit_cast<double>(std::bit_cast<uint64_t>(magnitude) | (uint64_t(d.negative) << 63));
   return true;
 }
 
@@ -337,13 +416,18 @@ bool HasSse41() {
 bool ParseJsonNumberSpans(std::string_view text, size_t x_first, size_t x_last, size_t z_first, size_t z_last,
                           double* x, double* z, unsigned* vector_misses) {
 #if TERRAIN_X86_SIMD
-  if (x_last - x_first - 1 < 16 && z_last - z_first - 1 < 16 && x_last >= 16 && z_last >= 16 &&
-      (vector_misses == nullptr || *vector_misses < kVectorMissLimit) && HasSse41()) {
-    if (ParseShortDecimalPairSse41(text.data() + x_first, text.data() + x_last, text.data() + z_first,
-                                   text.data() + z_last, x, z)) {
-      return true;
+  const char* const t = text.data();
+  if ((vector_misses == nullptr || *vector_misses < kVectorMissLimit) && HasSse41()) {
+    if (x_last - x_first - 1 < 16 && z_last - z_first - 1 < 16 && x_last >= 16 && z_last >= 16) {
+      if (ParseShortDecimalPairSse41(t + x_first, t + x_last, t + z_first, t + z_last, x, z)) return true;
+      if (vector_misses != nullptr) ++*vector_misses;
+    } else if (x_last - x_first - 1 < 32 && z_last - z_first - 1 < 32 && x_last >= 32 && z_last >= 32) {
+      // Numbers printed in full (17-32 bytes), one at a time.
+      if (ParseDecimalSpanSse41(t + x_first, t + x_last, x) && ParseDecimalSpanSse41(t + z_first, t + z_last, z)) {
+        return true;
+      }
+      if (vector_misses != nullptr) ++*vector_misses;
     }
-    if (vector_misses != nullptr) ++*vector_misses;
   }
 #else
   (void)vector_misses;

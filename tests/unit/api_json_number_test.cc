@@ -362,12 +362,64 @@ TEST(JsonNumber, SpansOfEveryShortShapeParseAsTheGrammarSays) {
 // The vector read takes the 16 bytes that end where a number ends: at the
 // body's first bytes it must not look before them, nor past the body's end
 // anywhere. Spans at both edges of a text between unreadable pages.
+// Spans of 17-32 bytes, the numbers a JSON writer prints for computed
+// doubles, which the vector path reads from two 16-byte windows: every
+// split of up to 19 digits (and a few more) around the point, leading zeros
+// and signs, the shortest forms of random doubles, and random text, each
+// after a prefix long enough for both windows (and sometimes not).
+TEST(JsonNumber, SpansOfNumbersPrintedInFullParseAsTheGrammarSays) {
+  std::mt19937_64 rng(34);
+  const auto digits = [&](int n, bool nonzero_first) {
+    std::string d;
+    for (int k = 0; k < n; ++k) d += char('0' + ((k == 0 && nonzero_first) ? 1 + rng() % 9 : rng() % 10));
+    return d;
+  };
+  const auto prefix = [&] { return std::string(rng() % 8 == 0 ? rng() % 32 : 32 + rng() % 8, "[,]"[rng() % 3]); };
+  int numbers = 0;
+  for (int integer = 0; integer <= 21; ++integer) {
+    for (int fraction = 0; fraction <= 22; ++fraction) {
+      for (int trial = 0; trial < 12; ++trial) {
+        std::string x = rng() % 2 ? "-" : "";
+        x += integer == 0 ? "0" : digits(integer, rng() % 8 != 0);  // now and then a leading zero
+        if (fraction > 0) (x += '.') += digits(fraction, false);
+        if (rng() % 16 == 0) x[rng() % x.size()] = "e.-x"[rng() % 4];  // now and then damaged
+        const std::string z = rng() % 2 ? x : std::to_string(int(rng() % 2000) - 1000) + ".125";
+        const std::string p = prefix();
+        numbers += SpansMatchTheReferences(p, x, z) + SpansMatchTheReferences(p, z, x);
+        if (::testing::Test::HasFailure()) return;
+      }
+    }
+  }
+  std::uniform_real_distribution<double> magnitude(-8, 19);
+  char buf[64];
+  for (int i = 0; i < 50000; ++i) {
+    const double v = std::pow(10.0, magnitude(rng)) * (rng() % 2 ? -1 : 1);
+    const std::string x(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+    std::snprintf(buf, sizeof buf, "%.*f", int(rng() % 20), v);
+    numbers += SpansMatchTheReferences(prefix(), x, buf);
+    if (::testing::Test::HasFailure()) return;
+  }
+  const std::string alphabet = "0123456789000111999.-+eE/: x,]";
+  for (int i = 0; i < 100000; ++i) {
+    std::string parts[2];
+    for (std::string& part : parts) {
+      const int n = 15 + int(rng() % 19);
+      for (int k = 0; k < n; ++k) part += alphabet[rng() % 20 < 17 ? rng() % 10 : rng() % alphabet.size()];
+    }
+    numbers += SpansMatchTheReferences(prefix(), parts[0], parts[1]);
+    if (::testing::Test::HasFailure()) return;
+  }
+  EXPECT_GT(numbers, 50000);
+}
+
 TEST(JsonNumber, SpansAtTheTextsEdgesAreReadInsideIt) {
   using terrain::testing::GuardedText;
   for (const std::string& pair : {std::string("1.5,-2.25"), std::string("7,8"), std::string("-1234567.125,0.5"),
-                                  std::string("123456789012345,-9.75"), std::string("1e3,2")}) {
+                                  std::string("123456789012345,-9.75"), std::string("1e3,2"),
+                                  std::string("-3104.8712403216446,12007.51130429513"),
+                                  std::string("0.1,1844674407370955161.5")}) {
     const size_t comma = pair.find(',');
-    for (const std::string& pad : {std::string(), std::string(5, ']'), std::string(20, ']')}) {
+    for (const std::string& pad : {std::string(), std::string(5, ']'), std::string(20, ']'), std::string(40, ']')}) {
       for (const bool at_end : {false, true}) {
         const std::string text = at_end ? pad + pair : pair + pad;
         const GuardedText guarded(text, at_end ? GuardedText::Edge::kEnd : GuardedText::Edge::kStart);
