@@ -53,6 +53,8 @@ for i, b in enumerate([
     # Long runs of compact pairs, which the separator bitmap reads (it needs 80 bytes past a pair).
     '{"points":[' + ",".join(f"[{x * 7.125 - 80:.3f},{-x * 3.5:.2f}]" for x in range(24)) + "]}",
     '{"points":[' + ",".join(f"[{x},-0.{x}]" for x in range(30)) + ",[1e3,0],[-0,0]]}",
+    # Doubles printed in full, as json.dumps writes computed positions (the two-window vector read).
+    '{"points": [' + ", ".join(f"[{repr(x * 1234.5678901234567 - 8000)}, {repr(-x / 3)}]" for x in range(24)) + "]}",
 ]):
     write("fuzz_points_json", f"{i:02d}", b)
 
