@@ -77,11 +77,11 @@ uint64_t DivideNarrow(uint64_t high, uint64_t low, uint64_t divisor, uint64_t* r
 // which is exact. The quotient is taken to 63-64 bits with the remainder
 // as a sticky bit in its lowest place; rounding that to 53 bits is rounding
 // the exact quotient (at least ten bits are dropped, and the sticky bit
-// only breaks what would be a tie), and the power of two, at most 2^-83
+// only breaks what would be a tie), and the power of two, 2^-83 to 2^-3
 // here, keeps the value normal.
 double DivideByPowerOfTen(uint64_t mantissa, int k) {
   const uint64_t divisor = kPowersOfFive[k];
-  const int shift = 63 - std::bit_width(mantissa) + std::bit_width(divisor);  // 1..61
+  const int shift = 63 - std::bit_width(mantissa) + std::bit_width(divisor);  // 2..61
   uint64_t remainder = 0;
   const uint64_t quotient =
       DivideNarrow(mantissa >> (64 - shift), mantissa << shift, divisor, &remainder) | uint64_t(remainder != 0);
@@ -332,7 +332,7 @@ struct Decimal {
   return true;
 }
 
-// text[first, last) (17-32 bytes, the 32 before `last` readable) as
+// text[first, last) (17-21 bytes, the 32 before `last` readable) as
 // -?(0|[1-9][0-9]*)(\.[0-9]+)? with at most 19 digits (a double printed in
 // full): true with its digits as an integer, the count of those after the
 // point, and the sign; false for anything else, which the general parser
@@ -421,8 +421,10 @@ bool ParseJsonNumberSpans(std::string_view text, size_t x_first, size_t x_last, 
     if (x_last - x_first - 1 < 16 && z_last - z_first - 1 < 16 && x_last >= 16 && z_last >= 16) {
       if (ParseShortDecimalPairSse41(t + x_first, t + x_last, t + z_first, t + z_last, x, z)) return true;
       if (vector_misses != nullptr) ++*vector_misses;
-    } else if (x_last - x_first - 1 < 32 && z_last - z_first - 1 < 32 && x_last >= 32 && z_last >= 32) {
-      // Numbers printed in full (17-32 bytes), one at a time.
+    } else if (x_last - x_first - 1 < 21 && z_last - z_first - 1 < 21 && x_last >= 32 && z_last >= 32) {
+      // Numbers printed in full, one at a time: up to 21 bytes, a sign, 19
+      // digits and a point; longer ones cannot be read and would only count
+      // misses against the short pairs of the same body.
       if (ParseDecimalSpanSse41(t + x_first, t + x_last, x) && ParseDecimalSpanSse41(t + z_first, t + z_last, z)) {
         return true;
       }

@@ -25,7 +25,7 @@ size_t ParseJsonNumberPrefix(std::string_view text, double* value);
 // for a caller that already knows where the numbers end. Numbers of up to 16
 // bytes without an exponent are read from the 16 bytes that end where they
 // end in a few vector steps (with SSE4.1, when at least 16 bytes of `text`
-// are there), and those of up to 32 bytes and 19 digits (doubles printed in
+// are there), and those of up to 21 bytes and 19 digits (doubles printed in
 // full) from the 32 bytes that end there; anything else, both numbers then,
 // goes through ParseJsonNumberPrefix. With `vector_misses`, pairs the vector steps could
 // not read are counted there, and from kVectorMissLimit on they are no

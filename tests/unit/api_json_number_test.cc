@@ -121,9 +121,9 @@ TEST(JsonNumber, FastPathAgreesWithFromCharsOnTypicalCoordinates) {
 // exact division path. It must round as from_chars does: on doubles printed
 // to 16-19 digits, on decimals a unit of the 19th digit either side of the
 // midpoint between two neighbouring doubles, and on exact ties, which must
-// go to the even neighbour (from 2^50 to 2^60 a tie written with a fraction
-// digit has at most 19 digits, e.g. 4503599627370497.5; the ties below and
-// above that range take from_chars).
+// go to the even neighbour. The ties are written from 2^49 to 2^62 with at
+// least one fraction digit: those of up to 19 digits (4503599627370497.5)
+// take the division, the longer ones from_chars.
 void ExpectParsesAsFromChars(const std::string& text) {
   double want = 0;
   ASSERT_EQ(std::from_chars(text.data(), text.data() + text.size(), want).ec, std::errc{}) << text;
@@ -359,14 +359,12 @@ TEST(JsonNumber, SpansOfEveryShortShapeParseAsTheGrammarSays) {
   EXPECT_GT(numbers, 10000);
 }
 
-// The vector read takes the 16 bytes that end where a number ends: at the
-// body's first bytes it must not look before them, nor past the body's end
-// anywhere. Spans at both edges of a text between unreadable pages.
-// Spans of 17-32 bytes, the numbers a JSON writer prints for computed
-// doubles, which the vector path reads from two 16-byte windows: every
-// split of up to 19 digits (and a few more) around the point, leading zeros
-// and signs, the shortest forms of random doubles, and random text, each
-// after a prefix long enough for both windows (and sometimes not).
+// Spans of 17-34 bytes, the numbers a JSON writer prints for computed
+// doubles, which the vector path reads (up to 21 bytes) from two 16-byte
+// windows: every split of up to 19 digits (and a few more) around the
+// point, leading zeros and signs, the shortest forms of random doubles, and
+// random text, each after a prefix long enough for both windows (and
+// sometimes not).
 TEST(JsonNumber, SpansOfNumbersPrintedInFullParseAsTheGrammarSays) {
   std::mt19937_64 rng(34);
   const auto digits = [&](int n, bool nonzero_first) {
@@ -412,6 +410,9 @@ TEST(JsonNumber, SpansOfNumbersPrintedInFullParseAsTheGrammarSays) {
   EXPECT_GT(numbers, 50000);
 }
 
+// The vector read takes the 16 (or 32) bytes that end where a number ends: at the
+// body's first bytes it must not look before them, nor past the body's end
+// anywhere. Spans at both edges of a text between unreadable pages.
 TEST(JsonNumber, SpansAtTheTextsEdgesAreReadInsideIt) {
   using terrain::testing::GuardedText;
   for (const std::string& pair : {std::string("1.5,-2.25"), std::string("7,8"), std::string("-1234567.125,0.5"),
