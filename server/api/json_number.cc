@@ -388,8 +388,9 @@ struct Decimal {
   return true;
 }
 
-// One number of 1-32 bytes (the 32 before `last` readable) by the vector
-// reads, as the general parser would parse it; false where they cannot.
+// One number of 1-21 bytes (the 32 before `last` readable) by the vector
+// reads, as the general parser would parse it (the same three conversions
+// as its Clinger and division steps); false where they cannot.
 [[gnu::target("sse4.1")]] bool ParseDecimalSpanSse41(const char* first, const char* last, double* value) {
   Decimal d;
   if (!(last - first <= 16 ? ReadShortDecimal(first, last, &d) : ReadLongDecimal(first, last, &d))) return false;
