@@ -51,12 +51,14 @@ for t in "${targets[@]}"; do
 done
 for i in "${!pids[@]}"; do
   t=${names[$i]}
-  if wait "${pids[$i]}"; then
+  status=0
+  wait "${pids[$i]}" || status=$?
+  if ((status == 0)); then
     runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$work/$t/log" | grep -o '[0-9]*$' || echo '?')
     echo "fuzz.sh: $t: ok, $runs executions, corpus $(ls "$work/$t/corpus" | wc -l) inputs"
   else
     failed+=("$t")
-    echo "fuzz.sh: $t: FAILED; the reproducer:"
+    echo "fuzz.sh: $t: FAILED (exit status $status); the reproducer:"
     ls "$work/$t"/crash-* "$work/$t"/leak-* "$work/$t"/timeout-* "$work/$t"/oom-* 2>/dev/null || true
     grep -m1 -A40 'ERROR:\|FUZZ_CHECK\|runtime error\|==ERROR' "$work/$t/log" | head -60 || tail -40 "$work/$t/log"
   fi
