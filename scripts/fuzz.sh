@@ -31,9 +31,11 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$PWD/fuzz/lsan.supp"   # third-party leaks only; the file says which
 
 # run_one TARGET: fuzz on $work/TARGET/corpus; the log is $work/TARGET/log,
-# any reproducer $work/TARGET/crash-* (or leak-, timeout-, oom-).
+# any reproducer $work/TARGET/crash-* (or leak-, timeout-, oom-), and the
+# fuzzer's exit status $work/TARGET/status (written here, so a status is never
+# lost to the shell's bookkeeping of finished jobs).
 run_one() {
-  local t=$1 dir=$work/$1 dict=()
+  local t=$1 dir=$work/$1 dict=() status=0
   mkdir -p "$dir/corpus"
   cp -r fuzz/corpus/"$t"/. "$dir/corpus/"
   case "$t" in fuzz_query_number|fuzz_points_json|fuzz_routes|fuzz_manifest) dict=(-dict=fuzz/json.dict) ;; esac
@@ -41,26 +43,50 @@ run_one() {
   # input; -rss_limit_mb a run that allocates without bound.
   "build-fuzz/bin/$t" "$dir/corpus" "${dict[@]}" -max_total_time="$seconds" -max_len=4096 -timeout=10 \
     -rss_limit_mb=2048 -malloc_limit_mb=1024 -print_final_stats=1 -artifact_prefix="$dir/" \
-    >"$dir/log" 2>&1
+    >"$dir/log" 2>&1 || status=$?
+  echo "$status" >"$dir/status"
 }
 
-pids=() names=() failed=()
+# finding TARGET: true if the run left a reproducer or a report in its log.
+finding() {
+  compgen -G "$work/$1/crash-*" >/dev/null || compgen -G "$work/$1/leak-*" >/dev/null ||
+    compgen -G "$work/$1/timeout-*" >/dev/null || compgen -G "$work/$1/oom-*" >/dev/null ||
+    grep -q 'ERROR:\|FUZZ_CHECK\|runtime error\|Sanitizer' "$work/$1/log"
+}
+
+pids=() failed=() keep_work=0
 for t in "${targets[@]}"; do
   while (($(jobs -rp | wc -l) >= parallel)); do sleep 0.2; done
-  run_one "$t" & pids+=($!) names+=("$t")
+  run_one "$t" & pids+=($!)
 done
-for i in "${!pids[@]}"; do
-  t=${names[$i]}
-  status=0
-  wait "${pids[$i]}" || status=$?
-  if ((status == 0)); then
+wait "${pids[@]}" || true
+for t in "${targets[@]}"; do
+  status=$(cat "$work/$t/status" 2>/dev/null || echo 'none (the run did not finish)')
+  if [ "$status" != 0 ] && ! finding "$t"; then
+    # A non-zero exit with no reproducer and no report (seen once in CI, from
+    # a log that ended with the final stats): say so, keep that log, and run
+    # the target once more, which must then be clean. A real finding is never
+    # run again.
+    echo "fuzz.sh: $t: exit status $status without a finding; its log ends:"
+    tail -5 "$work/$t/log"
+    mv "$work/$t" "$work/$t.first-run"
+    run_one "$t"
+    status=$(cat "$work/$t/status")
+    echo "fuzz.sh: $t: run again: exit status $status (the first run's log: $work/$t.first-run/log)"
+    keep_work=1
+  fi
+  if [ "$status" = 0 ]; then
     runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$work/$t/log" | grep -o '[0-9]*$' || echo '?')
     echo "fuzz.sh: $t: ok, $runs executions, corpus $(ls "$work/$t/corpus" | wc -l) inputs"
   else
     failed+=("$t")
     echo "fuzz.sh: $t: FAILED (exit status $status); the reproducer:"
     ls "$work/$t"/crash-* "$work/$t"/leak-* "$work/$t"/timeout-* "$work/$t"/oom-* 2>/dev/null || true
-    grep -m1 -A40 'ERROR:\|FUZZ_CHECK\|runtime error\|==ERROR' "$work/$t/log" | head -60 || tail -40 "$work/$t/log"
+    if grep -q 'ERROR:\|FUZZ_CHECK\|runtime error' "$work/$t/log"; then
+      grep -m1 -A40 'ERROR:\|FUZZ_CHECK\|runtime error' "$work/$t/log" | head -60
+    else
+      tail -40 "$work/$t/log"
+    fi
   fi
 done
 if [ -n "${FUZZ_KEEP_CORPUS:-}" ]; then
@@ -70,4 +96,4 @@ if ((${#failed[@]})); then
   echo "fuzz.sh: crashes in ${failed[*]} (logs and reproducers in $work)" >&2
   exit 1
 fi
-rm -rf "$work"
+if ((keep_work)); then echo "fuzz.sh: the first runs' logs are kept in $work"; else rm -rf "$work"; fi
