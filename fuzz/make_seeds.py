@@ -31,6 +31,48 @@ def png(width, height, bit_depth, colour_type, rows):
             + chunk(b"IDAT", zlib.compress(raw)) + chunk(b"IEND", b""))
 
 
+def tiff(width, height, sample_format, bits, samples, rows_per_strip=None, tile=None):
+    """A little-endian classic TIFF of one channel, deflate-compressed: in strips of
+    rows_per_strip rows, or in tile x tile tiles (edge tiles padded with zeros).
+    sample_format 1 unsigned, 2 signed, 3 float; samples a row-major list."""
+    code = {(1, 8): "B", (1, 16): "H", (2, 16): "h", (3, 32): "f"}[(sample_format, bits)]
+    size = bits // 8
+    def pack(values):
+        return struct.pack("<%d%s" % (len(values), code), *values)
+    blocks = []
+    if tile is None:
+        for r in range(0, height, rows_per_strip):
+            blocks.append(zlib.compress(pack(samples[r * width:min(height, r + rows_per_strip) * width])))
+    else:
+        for tr in range(0, height, tile):
+            for tc in range(0, width, tile):
+                block = [samples[r * width + c] if r < height and c < width else 0
+                         for r in range(tr, tr + tile) for c in range(tc, tc + tile)]
+                blocks.append(zlib.compress(pack(block)))
+    data_at = 8
+    offsets, at = [], data_at
+    for b in blocks:
+        offsets.append(at)
+        at += len(b)
+    n = len(blocks)
+    arrays_at = at                       # offsets, then byte counts, then the directory
+    ifd_at = arrays_at + 8 * n
+    entries = [(256, 4, 1, width), (257, 4, 1, height), (258, 3, 1, bits), (259, 3, 1, 8), (262, 3, 1, 1),
+               (277, 3, 1, 1), (339, 3, 1, sample_format)]
+    if tile is None:
+        entries += [(273, 4, n, arrays_at if n > 1 else offsets[0]), (278, 4, 1, rows_per_strip),
+                    (279, 4, n, arrays_at + 4 * n if n > 1 else len(blocks[0]))]
+    else:
+        entries += [(322, 4, 1, tile), (323, 4, 1, tile), (324, 4, n, arrays_at if n > 1 else offsets[0]),
+                    (325, 4, n, arrays_at + 4 * n if n > 1 else len(blocks[0]))]
+    entries.sort()
+    ifd = struct.pack("<H", len(entries)) + b"".join(
+        struct.pack("<HHII", tag, kind, count, value) if kind == 4 or count > 1 else struct.pack("<HHIHH", tag, kind, count, value, 0)
+        for tag, kind, count, value in entries) + struct.pack("<I", 0)
+    arrays = struct.pack("<%dI" % n, *offsets) + struct.pack("<%dI" % n, *[len(b) for b in blocks])
+    return b"II*\0" + struct.pack("<I", ifd_at) + b"".join(blocks) + arrays + ifd
+
+
 # --- fuzz_query_number: a number, or a decoded query string --------------------------------------
 for i, q in enumerate([
     "x=1000&z=-2500", "x=-5&z=5", "x=1e1&z=-0.5E-1", "lat=36.05&lon=-83.95", "x=1&x=2", "x=0&y=0",
@@ -116,4 +158,14 @@ write("fuzz_png_tile", "01_grey16_4x2.png", png(4, 2, 16, 0, [struct.pack(">4H",
 write("fuzz_png_tile", "02_rgba8_2x2.png", png(2, 2, 8, 6, [bytes([1, 2, 3, 0, 4, 5, 6, 128]), bytes([7, 8, 9, 255, 10, 11, 12, 1])]))
 write("fuzz_png_tile", "03_grey_alpha16_2x2.png", png(2, 2, 16, 4, [struct.pack(">4H", 1, 0, 2, 65535), struct.pack(">4H", 3, 9, 4, 9)]))
 write("fuzz_png_tile", "04_truncated.png", png(3, 3, 8, 0, [bytes(3)] * 3)[:40])
+# --- fuzz_tiff_tile: deflate TIFF files (what CheckDeflateStreams reads) ----------------------------
+ramp = [(r * 7 + c * 3) % 256 for r in range(9) for c in range(10)]
+write("fuzz_tiff_tile", "00_u8_strips.tif", tiff(10, 9, 1, 8, ramp, rows_per_strip=4))
+write("fuzz_tiff_tile", "01_u16_strips.tif", tiff(10, 9, 1, 16, [v * 250 for v in ramp], rows_per_strip=2))
+write("fuzz_tiff_tile", "02_i16_one_strip.tif", tiff(10, 9, 2, 16, [v - 128 for v in ramp], rows_per_strip=9))
+write("fuzz_tiff_tile", "03_f32_tiles.tif", tiff(10, 9, 3, 32, [v / 4 for v in ramp], tile=16))
+write("fuzz_tiff_tile", "04_u16_tiles.tif", tiff(20, 18, 1, 16, [(r * 31 + c) % 65536 for r in range(18) for c in range(20)], tile=16))
+damaged = bytearray(tiff(10, 9, 1, 16, [v * 250 for v in ramp], rows_per_strip=2))
+damaged[30] ^= 0x5A  # inside the first strip's stream
+write("fuzz_tiff_tile", "05_u16_damaged_strip.tif", bytes(damaged))
 print("seeds written under", ROOT)

@@ -7,7 +7,7 @@ set -euo pipefail
 packages=(
   build-essential g++ cmake ninja-build pkg-config git curl ca-certificates
   libgeographiclib-dev libopenimageio-dev libcpp-httplib-dev
-  nlohmann-json3-dev libgtest-dev libbenchmark-dev libgeotiff-dev libtiff-dev
+  nlohmann-json3-dev libgtest-dev libbenchmark-dev libgeotiff-dev libtiff-dev zlib1g-dev
   python3 python3-venv python3-pip
 )
 

@@ -16,14 +16,16 @@ else()
   target_link_libraries(terrain_openimageio INTERFACE OpenImageIO::OpenImageIO)
 endif()
 
-# terrain_geotiff: libgeotiff (no pkg-config file on Debian) and libtiff, for
-# the GeoTIFF loader and for the io tests (which write GeoTIFFs).
+# terrain_geotiff: libgeotiff (no pkg-config file on Debian), libtiff and zlib,
+# for the GeoTIFF loader, the TIFF deflate check and the io tests (which write GeoTIFFs).
 find_path(GEOTIFF_INCLUDE_DIR geotiff/geotiff.h REQUIRED)
 find_library(GEOTIFF_LIBRARY NAMES geotiff REQUIRED)
 pkg_check_modules(LIBTIFF REQUIRED IMPORTED_TARGET libtiff-4)
+# zlib: to inflate a deflate TIFF's strips to their checksums (CheckDeflateStreams).
+find_package(ZLIB REQUIRED)
 add_library(terrain_geotiff INTERFACE)
 target_include_directories(terrain_geotiff SYSTEM INTERFACE ${GEOTIFF_INCLUDE_DIR})
-target_link_libraries(terrain_geotiff INTERFACE ${GEOTIFF_LIBRARY} PkgConfig::LIBTIFF)
+target_link_libraries(terrain_geotiff INTERFACE ${GEOTIFF_LIBRARY} PkgConfig::LIBTIFF ZLIB::ZLIB)
 
 add_library(terrain_io STATIC
   geotiff.cc

@@ -16,6 +16,7 @@
 #include <geotiff/geovalues.h>
 #include <geotiff/xtiffio.h>
 #include <tiffio.h>
+#include <zlib.h>
 
 #include "core/text.h"
 #include "io/file_check.h"
@@ -84,17 +85,18 @@ void RegisterTags() {
   });
 }
 
-// An open TIFF with libgeotiff's tags registered, closed on scope exit.
+// An open TIFF with libgeotiff's tags registered (and its geokeys read,
+// unless `read_keys` is false), closed on scope exit.
 class GeoTiffFile {
  public:
-  GeoTiffFile(const std::string& path) {
+  explicit GeoTiffFile(const std::string& path, bool read_keys = true) {
     RegisterTags();
     TIFFOpenOptions* opts = TIFFOpenOptionsAlloc();
     TIFFOpenOptionsSetErrorHandlerExtR(opts, OnError, &messages_);
     TIFFOpenOptionsSetWarningHandlerExtR(opts, OnWarning, nullptr);
     tif_ = TIFFOpenExt(path.c_str(), "r", opts);
     TIFFOpenOptionsFree(opts);
-    if (tif_) gtif_ = GTIFNewEx(tif_, OnGeoKeyMessage, &key_messages_);
+    if (tif_ && read_keys) gtif_ = GTIFNewEx(tif_, OnGeoKeyMessage, &key_messages_);
   }
   ~GeoTiffFile() {
     if (gtif_) GTIFFree(gtif_);
@@ -341,6 +343,94 @@ Result<Manifest> GeoTiffManifest(const std::string& path) {
   m.tiles.push_back({0, 0, path});
   m.geo = info->geo;
   return m;
+}
+
+namespace {
+
+// Inflates one deflate stream to its end into `scratch`, which is thrown
+// away: zlib checks the stream's structure and, at its end, its Adler-32
+// checksum. "" when the stream is whole and decodes to `min_bytes` to
+// `max_bytes` (a last strip may be written whole, past the image's last row);
+// else why not. Stops once past `max_bytes`, so a small strip cannot make it
+// inflate gigabytes.
+std::string InflateWhole(const std::vector<unsigned char>& raw, uint64_t min_bytes, uint64_t max_bytes,
+                         std::vector<unsigned char>& scratch) {
+  z_stream z{};
+  if (inflateInit(&z) != Z_OK) return "could not be inflated (zlib could not start)";
+  const unsigned char* next = raw.data();
+  size_t left = raw.size();
+  uint64_t produced = 0;
+  int rc = Z_OK;
+  while (rc == Z_OK && produced <= max_bytes) {
+    if (z.avail_in == 0 && left > 0) {  // zlib counts in 32 bits: a huge strip goes in parts
+      const size_t part = std::min<size_t>(left, size_t(1) << 30);
+      z.next_in = const_cast<unsigned char*>(next);
+      z.avail_in = uInt(part);
+      next += part;
+      left -= part;
+    }
+    z.next_out = scratch.data();
+    z.avail_out = uInt(scratch.size());
+    rc = inflate(&z, Z_NO_FLUSH);
+    produced += scratch.size() - z.avail_out;
+  }
+  const std::string zlib_message = z.msg ? z.msg : "";
+  inflateEnd(&z);
+  const std::string size = std::to_string(min_bytes) + " bytes";
+  if (produced > max_bytes) return "decodes to more than its " + std::to_string(max_bytes) + " bytes";
+  if (rc == Z_STREAM_END) return produced >= min_bytes ? "" : "decodes to " + std::to_string(produced) + " of its " + size;
+  if (rc == Z_BUF_ERROR) return "ends before its deflate stream does";
+  return zlib_message.empty() ? "is not a valid deflate stream (zlib error " + std::to_string(rc) + ")"
+                              : "is damaged (zlib: " + zlib_message + ")";
+}
+
+}  // namespace
+
+Status CheckDeflateStreams(const std::string& path) {
+  GeoTiffFile f(path, /*read_keys=*/false);
+  if (!f.tif()) return DataLoss(path + ": cannot read TIFF: " + f.error());
+  TIFF* tif = f.tif();
+  uint16_t compression = COMPRESSION_NONE;
+  TIFFGetFieldDefaulted(tif, TIFFTAG_COMPRESSION, &compression);
+  if (compression != COMPRESSION_ADOBE_DEFLATE && compression != COMPRESSION_DEFLATE) return Status::Ok();
+  std::error_code ec;
+  const uint64_t file_bytes = fs::file_size(path, ec);
+  if (ec) return Unavailable(path + ": cannot read: " + ec.message());
+  const bool tiled = TIFFIsTiled(tif) != 0;
+  const uint32_t blocks = tiled ? TIFFNumberOfTiles(tif) : TIFFNumberOfStrips(tif);
+  uint32_t height = 0, rows_per_strip = 0;
+  TIFFGetField(tif, TIFFTAG_IMAGELENGTH, &height);
+  TIFFGetFieldDefaulted(tif, TIFFTAG_ROWSPERSTRIP, &rows_per_strip);
+  const uint32_t strips_per_plane =
+      tiled || rows_per_strip == 0 ? 1 : uint32_t((uint64_t(height) + rows_per_strip - 1) / rows_per_strip);
+  std::vector<unsigned char> raw, scratch(1 << 16);
+  const char* kind = tiled ? "tile " : "strip ";
+  for (uint32_t b = 0; b < blocks; ++b) {
+    const uint64_t raw_bytes = TIFFGetStrileByteCount(tif, b);
+    if (raw_bytes == 0) continue;  // a sparse block: libtiff reads it as zeros
+    if (raw_bytes > file_bytes) {
+      return DataLoss(path + ": " + kind + std::to_string(b) + " claims " + std::to_string(raw_bytes) +
+                      " bytes, more than the file's " + std::to_string(file_bytes));
+    }
+    uint64_t min_bytes = 0, max_bytes = 0;
+    if (tiled) {
+      min_bytes = max_bytes = TIFFTileSize64(tif);
+    } else {
+      const uint64_t first_row = uint64_t(b % strips_per_plane) * rows_per_strip;
+      const uint64_t rows = std::min<uint64_t>(rows_per_strip, height > first_row ? height - first_row : 0);
+      min_bytes = TIFFVStripSize64(tif, uint32_t(rows));
+      max_bytes = TIFFStripSize64(tif);
+    }
+    raw.resize(size_t(raw_bytes));
+    const tmsize_t read = tiled ? TIFFReadRawTile(tif, b, raw.data(), tmsize_t(raw_bytes))
+                                : TIFFReadRawStrip(tif, b, raw.data(), tmsize_t(raw_bytes));
+    if (read != tmsize_t(raw_bytes)) {
+      return DataLoss(path + ": cannot read " + kind + std::to_string(b) + ": " + f.error());
+    }
+    const std::string why = InflateWhole(raw, min_bytes, max_bytes, scratch);
+    if (!why.empty()) return DataLoss(path + ": " + kind + std::to_string(b) + " of " + std::to_string(blocks) + " " + why);
+  }
+  return Status::Ok();
 }
 
 }  // namespace terrain

@@ -58,4 +58,12 @@ Result<GeoTiffInfo> ReadGeoTiffInfo(const std::string& path);
 // The single-file Manifest of a GeoTIFF.
 Result<Manifest> GeoTiffManifest(const std::string& path);
 
+// For any TIFF (geo-referenced or not) compressed with deflate: inflates every
+// strip or tile to the end of its stream, so that damage anywhere, down to
+// zlib's checksum, is a DataLoss naming the block. The decoders stop short of
+// that: libtiff stops once a strip's bytes are out (before the checksum), and
+// OpenImageIO 2.4 decompresses 8- and 16-bit strips itself and drops zlib's
+// error. Ok for other compressions, which have no check of their own to run.
+Status CheckDeflateStreams(const std::string& path);
+
 }  // namespace terrain

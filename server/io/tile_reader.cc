@@ -11,6 +11,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <string_view>
 #include <new>
 #include <vector>
 
@@ -23,6 +24,7 @@
 
 #include "core/text.h"
 #include "io/file_check.h"
+#include "io/geotiff.h"
 
 namespace terrain {
 namespace {
@@ -93,13 +95,40 @@ Result<Tile> ReadImageAs(OIIO::ImageInput& in, const std::string& path, SampleTy
   if (!buffer.ok()) return buffer.status();
   TileBuffer<Sample> samples = std::move(buffer).value();
   // Channel range [0, 1): OIIO writes only the height channel, straight into
-  // the tile's own buffer.
-  const bool ok = in.read_image(/*subimage=*/0, /*miplevel=*/0, /*chbegin=*/0, /*chend=*/1, as, samples.data());
-  // A decoder can return true yet have logged an error (e.g. a truncated
-  // PNG); either way the tile is unusable, not silently zero-filled.
-  if (!ok || in.has_error()) {
-    return DataLoss(path + ": cannot read image: " + OneLine(in.geterror()));
+  // the tile's own buffer. In bands of at most 1024 rows (and, tiled, 256
+  // tiles), each checked before the next: OIIO keeps one message for every
+  // row or tile that fails and aborts the process once they pass 16 MB (a
+  // 266-byte TIFF claiming 4 million rows in one strip did, found by
+  // fuzz_tiff_tile); a band's messages stay far below that.
+  const OIIO::ImageSpec& spec = in.spec();
+  const bool tiled = spec.tile_width > 0;
+  // (Tile-aligned, or the image's edge: the sizes come from the header.)
+  const int64_t tile_rows = std::max(spec.tile_height, 1);
+  const int band_rows = int(std::min<int64_t>(height, tiled ? std::max<int64_t>(1, 1024 / tile_rows) * tile_rows : 1024));
+  const int band_cols = int(std::min<int64_t>(width, tiled ? 256 * int64_t(spec.tile_width) : width));
+  constexpr int64_t kMaxInt = std::numeric_limits<int>::max();
+  if (int64_t(spec.x) + width > kMaxInt || int64_t(spec.y) + height > kMaxInt || int64_t(spec.z) + 1 > kMaxInt) {
+    return DataLoss(path + ": the image's origin (" + std::to_string(spec.x) + ", " + std::to_string(spec.y) +
+                    ") puts its pixels out of range");
   }
+  const OIIO::stride_t xstride = sizeof(Sample), ystride = OIIO::stride_t(sizeof(Sample)) * width;
+  for (int64_t y = 0; y < height; y += band_rows) {
+    const int y_end = int(std::min<int64_t>(height, y + band_rows));
+    for (int64_t x = 0; x < width; x += band_cols) {
+      const int x_end = int(std::min<int64_t>(width, x + band_cols));
+      Sample* at = samples.data() + size_t(y) * size_t(width) + size_t(x);
+      const int x0 = int(spec.x + x), x1 = spec.x + x_end, y0 = int(spec.y + y), y1 = spec.y + y_end;  // checked above
+      const bool ok = tiled ? in.read_tiles(0, 0, x0, x1, y0, y1, spec.z, spec.z + 1, 0, 1, as, at, xstride, ystride)
+                            : in.read_scanlines(0, 0, y0, y1, spec.z, 0, 1, as, at, xstride, ystride);
+      // A decoder can return true yet have logged an error (e.g. a truncated
+      // PNG); either way the tile is unusable, not silently zero-filled.
+      if (!ok || in.has_error()) {
+        return DataLoss(path + ": cannot read image: " + OneLine(in.geterror()));
+      }
+    }
+  }
+  // The TIFF decoders pass damaged deflate data as samples (CheckDeflateStreams).
+  if (std::string_view(in.format_name()) == "tiff") TERRAIN_RETURN_IF_ERROR(CheckDeflateStreams(path));
   if (flip_rows) FlipRows(samples.data(), width, height);
   return std::move(samples).Into(type, width, height, path);
 }
@@ -250,6 +279,36 @@ Status OpenHeightImage(const std::string& path, std::unique_ptr<OIIO::ImageInput
     return DataLoss(path + ": image has no pixels or no channels");
   }
   if (spec.depth > 1) return InvalidArgument(path + ": volume images (depth > 1) are not heightmaps");
+  // OpenImageIO 2.4 allocates what a header claims before it reads: a tile
+  // whole, and for strips a chunk of 64 MB or 256 rows, whichever is more,
+  // rounded up to a whole number of strips (64 rows if it names none), every
+  // channel included. A TIFF of 10 x 9 samples asked for 39 GB with
+  // RowsPerStrip 1951596546 and for 39 GB with tiles 620757008 samples wide,
+  // and one of 9 rows of 16 million samples for 8 GB (found by fuzz_tiff_tile).
+  // A buffer of over 1 GiB that is more than four times the height channel's
+  // own bytes (RGBA is four) is refused: more rows a strip than the image
+  // has is legal, and a large image in one strip still loads.
+  const double height_bytes = double(spec.width) * double(spec.height) * double(spec.channelformat(0).size());
+  const auto too_much = [&](double bytes) { return bytes > double(int64_t(1) << 30) && bytes > 4 * height_bytes; };
+  if (spec.tile_width > 0 && too_much(double(spec.tile_width) * double(std::max(spec.tile_height, 1)) *
+                                      double(std::max(spec.tile_depth, 1)) * double(spec.pixel_bytes(true)))) {
+    return DataLoss(path + ": a " + std::to_string(spec.width) + " x " + std::to_string(spec.height) +
+                    " image in tiles of " + std::to_string(spec.tile_width) + " x " + std::to_string(spec.tile_height) +
+                    " samples of " + std::to_string(spec.nchannels) + " channels, more than the image holds");
+  }
+  const int64_t named_rows = spec.get_int_attribute("tiff:RowsPerStrip", 0);
+  const int64_t rows_per_strip = named_rows > 0 ? named_rows : 64;
+  const double row_bytes = double(spec.scanline_bytes(true));
+  const int64_t rows_64_mb = int64_t(std::max(1.0, double(int64_t(1) << 26) / std::max(row_bytes, 1.0)));
+  const double chunk_rows =
+      std::ceil(double(std::max<int64_t>(rows_64_mb, 256)) / double(rows_per_strip)) * double(rows_per_strip);
+  const double chunk_bytes = chunk_rows * row_bytes;
+  if (spec.tile_width == 0 && too_much(chunk_bytes)) {
+    return DataLoss(path + ": a " + std::to_string(spec.width) + " x " + std::to_string(spec.height) + " image of " +
+                    std::to_string(spec.nchannels) + " channels in strips of " + std::to_string(rows_per_strip) +
+                    " rows, which the image reader would read in a chunk of " +
+                    std::to_string(int64_t(chunk_bytes / double(1 << 20))) + " MB");
+  }
   *out = std::move(in);
   return Status::Ok();
 }

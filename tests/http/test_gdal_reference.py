@@ -3,7 +3,9 @@ against GDAL's own answers (gdallocationinfo, gdalinfo, gdaltransform): an
 outside reference for the georeference and the value at every sample.
 
 Cases: EPSG:4326 Int16 pixel-is-area with voids; the same grid tagged
-pixel-is-point; a WGS84 UTM zone 17N Float32 grid. At every sample centre the
+pixel-is-point; a WGS84 UTM zone 17N Float32 grid; a UInt16 grid as GDAL
+compresses it (deflate with the horizontal predictor, in strips), whole and
+then with one strip damaged. At every sample centre the
 server's height (by x/z and by lat/lon) must be exactly GDAL's pixel value,
 or no_data where GDAL says no-data; the metadata's bounds are GDAL's
 sample-centre extent."""
@@ -25,6 +27,7 @@ import terrain_testlib as tl
 GDAL_TOOLS = ["gdal_translate", "gdallocationinfo", "gdalinfo", "gdaltransform"]
 NODATA = -32768
 ROWS, COLS = 24, 31
+DEFLATE_ROWS_PER_STRIP = 4
 
 pytestmark = pytest.mark.skipif(any(shutil.which(t) is None for t in GDAL_TOOLS),
                                 reason="GDAL command-line tools missing (scripts/test.sh installs gdal-bin)")
@@ -57,17 +60,21 @@ def gdal_terrains(tmp_path_factory):
     # Float32 samples written exactly (shortest repr of a float32 value).
     floats = [struct.unpack("<f", struct.pack("<f", rng.uniform(-20.0, 900.0)))[0] for _ in range(ROWS * COLS)]
     write_asc(root / "utm.asc", floats, 700000.0, 4000000.0, 30.0)
+    full = [rng.randrange(0, 65536) for _ in range(ROWS * COLS)]
+    write_asc(root / "full.asc", full, -84.5, 36.5, 1 / 1200)
     files = {
         "gdal-area": ["-ot", "Int16", "-a_srs", "EPSG:4326", "-a_nodata", str(NODATA), "geo.asc"],
         "gdal-point": ["-ot", "Int16", "-a_srs", "EPSG:4326", "-a_nodata", str(NODATA),
                        "-mo", "AREA_OR_POINT=Point", "geo.asc"],
         "gdal-utm": ["-ot", "Float32", "-a_srs", "EPSG:32617", "utm.asc"],
+        "gdal-deflate": ["-ot", "UInt16", "-a_srs", "EPSG:4326", "-co", "COMPRESS=DEFLATE", "-co", "PREDICTOR=2",
+                         "-co", f"BLOCKYSIZE={DEFLATE_ROWS_PER_STRIP}", "full.asc"],
     }
     for name, args in files.items():
         src = args[-1]
         run("gdal_translate", "-q", "-of", "GTiff", *args[:-1], str(root / src), str(root / f"{name}.tif"))
     server = tl.Server(["--no-access-log", *[root / f"{n}.tif" for n in files]])
-    yield root, server, {"gdal-area": ints, "gdal-point": ints, "gdal-utm": floats}
+    yield root, server, {"gdal-area": ints, "gdal-point": ints, "gdal-utm": floats, "gdal-deflate": full}
     server.cleanup()
 
 
@@ -98,7 +105,7 @@ def server_height(server, name, **params):
     return r.json()["height"]
 
 
-@pytest.mark.parametrize("name", ["gdal-area", "gdal-point", "gdal-utm"])
+@pytest.mark.parametrize("name", ["gdal-area", "gdal-point", "gdal-utm", "gdal-deflate"])
 def test_every_sample_is_gdals_pixel_value(gdal_terrains, name):
     root, server, grids = gdal_terrains
     tif = root / f"{name}.tif"
@@ -115,6 +122,43 @@ def test_every_sample_is_gdals_pixel_value(gdal_terrains, name):
     want = [None if v == NODATA else v for v in stored]
     bad = [(k, g, w) for k, (g, w) in enumerate(zip(got, want)) if g != w]
     assert not bad, f"{len(bad)} of {len(got)} samples differ from GDAL (index, server, gdal): {bad[:5]}"
+
+
+def strip_extents(tif):
+    """(offset, byte count) of each strip of a classic little-endian TIFF's first image, read
+    from its directory (tags 273 and 279)."""
+    data = tif.read_bytes()
+    assert data[:4] == b"II*\0", "not a classic little-endian TIFF"
+    (ifd,) = struct.unpack_from("<I", data, 4)
+    (count,) = struct.unpack_from("<H", data, ifd)
+    sizes = {3: ("H", 2), 4: ("I", 4)}
+    tags = {}
+    for k in range(count):
+        tag, kind, n, value = struct.unpack_from("<HHII", data, ifd + 2 + 12 * k)
+        if tag in (273, 279):
+            fmt, size = sizes[kind]
+            at = ifd + 2 + 12 * k + 8 if n * size <= 4 else value
+            tags[tag] = struct.unpack_from(f"<{n}{fmt}", data, at)
+    return list(zip(tags[273], tags[279]))
+
+
+def test_a_damaged_deflate_strip_stops_the_start_naming_the_file_and_the_strip(gdal_terrains, tmp_path):
+    """OpenImageIO decompresses 16-bit deflate strips itself and dropped zlib's error: a damaged
+    strip loaded as whatever it inflated to. The server now refuses the file, in one line."""
+    root, _, _ = gdal_terrains
+    strips = strip_extents(root / "gdal-deflate.tif")
+    assert len(strips) == ROWS // DEFLATE_ROWS_PER_STRIP
+    bad = tmp_path / "damaged.tif"
+    data = bytearray((root / "gdal-deflate.tif").read_bytes())
+    offset, size = strips[3]
+    for k in range(offset + size // 2, offset + size // 2 + 8):
+        data[k] ^= 0x5A
+    bad.write_bytes(bytes(data))
+    p = tl.run_cli(["--port", "0", bad])
+    assert p.returncode == 1, p
+    lines = p.stderr.strip().splitlines()
+    assert len(lines) == 1, p.stderr
+    assert str(bad) in lines[0] and f"strip 3 of {len(strips)} " in lines[0], p.stderr
 
 
 def test_utm_samples_by_lat_lon_are_gdals_too(gdal_terrains):

@@ -5,6 +5,7 @@
 #include "unit/temp_dir.h"
 
 #include <OpenImageIO/imageio.h>
+#include <tiffio.h>
 
 #include <atomic>
 #include <bit>
@@ -113,6 +114,114 @@ TEST(ImageTileTest, TruncatedPngIsAnErrorNotZeros) {
   ASSERT_FALSE(t.ok());
   EXPECT_TRUE(Contains(t.status().message(), path + ": cannot read image: ")) << t.status().message();
   EXPECT_EQ(t.status().message().find('\n'), std::string::npos);
+}
+
+// A 64 x 64 deflate TIFF, written by OpenImageIO in strips of 8 rows or in
+// 16 x 16 tiles: noise (which deflate stores as it is, so only zlib's
+// checksum finds damage) or a smooth ramp (Huffman-coded, whose codes break).
+template <typename T>
+std::vector<T> WriteDeflateTiff(const std::string& path, OIIO::TypeDesc type, bool noise, bool tiled) {
+  std::vector<T> px(64 * 64);
+  std::mt19937 rng(11);
+  for (size_t i = 0; i < px.size(); ++i) px[i] = noise ? T(rng()) : T(i / 64 + i % 64);
+  auto out = OIIO::ImageOutput::create(path);
+  EXPECT_TRUE(out) << OIIO::geterror();
+  OIIO::ImageSpec spec(64, 64, 1, type);
+  spec.attribute("compression", "zip");
+  if (tiled) {
+    spec.tile_width = spec.tile_height = 16;
+  } else {
+    spec.attribute("tiff:RowsPerStrip", 8);
+  }
+  EXPECT_TRUE(out->open(path, spec)) << out->geterror();
+  EXPECT_TRUE(out->write_image(type, px.data())) << out->geterror();
+  EXPECT_TRUE(out->close());
+  return px;
+}
+
+// Flips bits in the middle of the file: inside some strip's deflate stream,
+// whose check then fails (the directory sits at the front, after the header).
+void DamageTheMiddle(const std::string& path) {
+  std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+  const auto size = std::streamoff(fs::file_size(path));
+  for (std::streamoff at = size / 2; at < size / 2 + 16; ++at) {
+    f.seekg(at);
+    const int c = f.get();
+    f.seekp(at);
+    f.put(char(c ^ 0x5A));
+  }
+}
+
+// OpenImageIO 2.4 decompresses 8- and 16-bit deflate strips itself and drops
+// zlib's error, and libtiff stops before a stream's checksum, so this damage
+// loaded as samples (docs/reliability.md). Every sample type, in strips and
+// in tiles, must refuse it, naming the file and the block, and must load the
+// undamaged file exactly.
+TEST(ImageTileTest, DamagedDeflateTiffIsAnErrorForEverySampleType) {
+  TempDir dir;
+  auto check = [&]<typename T>(const char* name, OIIO::TypeDesc type) {
+    for (const bool tiled : {false, true}) {
+      for (const bool noise : {true, false}) {
+        const std::string path = dir.File(std::string(tiled ? "tiled-" : "") + (noise ? "noise-" : "ramp-") + name);
+        const std::vector<T> px = WriteDeflateTiff<T>(path, type, noise, tiled);
+        Result<Tile> good = ReadImageTile(path, false);
+        ASSERT_TRUE(good.ok()) << good.status().message();
+        for (int i : {0, 1000, 64 * 64 - 1}) EXPECT_EQ(good->RawAt(i / 64, i % 64), double(px[size_t(i)])) << path;
+        DamageTheMiddle(path);
+        Result<Tile> t = ReadImageTile(path, false);
+        ASSERT_FALSE(t.ok()) << path << ": damaged deflate data loaded";
+        EXPECT_EQ(t.status().code(), StatusCode::kDataLoss) << path;
+        const std::string& msg = t.status().message();
+        EXPECT_TRUE(Contains(msg, path + ": ")) << msg;
+        EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+      }
+    }
+  };
+  check.operator()<uint8_t>("u8.tif", OIIO::TypeDesc::UINT8);
+  check.operator()<uint16_t>("u16.tif", OIIO::TypeDesc::UINT16);
+  check.operator()<int16_t>("i16.tif", OIIO::TypeDesc::INT16);
+  check.operator()<float>("f32.tif", OIIO::TypeDesc::FLOAT);
+}
+
+// The check's own message, for the damage only it finds: the block, and zlib's word.
+TEST(ImageTileTest, DamagedDeflateStripIsNamedWithZlibsMessage) {
+  TempDir dir;
+  const std::string path = dir.File("noise.tif");
+  WriteDeflateTiff<uint16_t>(path, OIIO::TypeDesc::UINT16, /*noise=*/true, /*tiled=*/false);
+  DamageTheMiddle(path);
+  Result<Tile> t = ReadImageTile(path, false);
+  ASSERT_FALSE(t.ok());
+  const std::string& msg = t.status().message();
+  EXPECT_TRUE(Contains(msg, path + ": strip ")) << msg;
+  EXPECT_TRUE(Contains(msg, " of 8 is damaged (zlib: incorrect data check)")) << msg;
+}
+
+// More rows a strip than the image has is legal and loads; a claim that
+// would make OpenImageIO allocate gigabytes for a 4 x 3 image is refused.
+TEST(ImageTileTest, RowsPerStripPastTheImageLoadsUnlessItWouldCostGigabytes) {
+  TempDir dir;
+  const std::string path = dir.File("rows.tif");
+  WriteImage(path, 4, 3, 1, OIIO::TypeDesc::UINT16, std::vector<uint16_t>(12, 500));
+  // The tag's value, a LONG in the file's first directory, rewritten in place.
+  auto set_rows_per_strip = [&](uint32_t rows) {
+    TIFF* tif = TIFFOpen(path.c_str(), "r+");
+    ASSERT_TRUE(tif);
+    ASSERT_TRUE(TIFFSetField(tif, TIFFTAG_ROWSPERSTRIP, rows));
+    ASSERT_TRUE(TIFFRewriteDirectory(tif));
+    TIFFClose(tif);
+  };
+  for (uint32_t rows : {3u, 1000000u, 4294967295u}) {  // 2^32 - 1: the TIFF default, "a single strip"
+    set_rows_per_strip(rows);
+    Result<Tile> t = ReadImageTile(path, false);
+    ASSERT_TRUE(t.ok()) << rows << ": " << t.status().message();
+    EXPECT_EQ(t->RawAt(2, 3), 500) << rows;
+  }
+  set_rows_per_strip(1951596546u);
+  Result<Tile> t = ReadImageTile(path, false);
+  ASSERT_FALSE(t.ok());
+  EXPECT_EQ(t.status().code(), StatusCode::kDataLoss);
+  EXPECT_EQ(t.status().message(), path + ": a 4 x 3 image of 1 channels in strips of 1951596546 rows, "
+                                        "which the image reader would read in a chunk of 14889 MB");
 }
 
 TEST(ImageTileTest, GarbageIsNotAnImage) {
