@@ -27,16 +27,11 @@ OUT=$(mktemp -d /tmp/terrain-compare.XXXXXX)
 PIDS=()
 trap 'for p in "${PIDS[@]}"; do kill -TERM "$p" 2>/dev/null || true; done' EXIT
 
+# shellcheck source=start_server.sh
+. "$ROOT/bench/http/start_server.sh"
 start() {  # start NAME BINARY: sets PORT
   # shellcheck disable=SC2086 # SERVER_ARGS is a list of flags
-  "$2" --port 0 --no-access-log ${SERVER_ARGS:-} "$ROOT/data" > "$OUT/$1.stdout" 2> "$OUT/$1.stderr" &
-  PIDS+=($!)
-  for _ in $(seq 100); do
-    PORT=$(sed -n '1s#^listening on http://[^:]*:\([0-9]*\)$#\1#p' "$OUT/$1.stdout")
-    [ -n "$PORT" ] && return 0
-    sleep 0.1
-  done
-  echo "compare.sh: $1 did not start" >&2; cat "$OUT/$1.stderr" >&2; exit 1
+  start_server "$OUT" "$1" "$2" --port 0 --no-access-log ${SERVER_ARGS:-} "$ROOT/data"
 }
 start a "$A"; PORT_A=$PORT
 start b "$B"; PORT_B=$PORT

@@ -26,21 +26,10 @@ OUT=$(mktemp -d /tmp/terrain-server-cpu.XXXXXX)
 PIDS=()
 trap 'for p in "${PIDS[@]}"; do kill -TERM "$p" 2>/dev/null || true; done' EXIT
 
-start() {  # start NAME ARGS...: sets PORT and PID
-  local name=$1
-  shift
-  "$@" > "$OUT/$name.stdout" 2> "$OUT/$name.stderr" &
-  PID=$!
-  PIDS+=("$PID")
-  for _ in $(seq 100); do
-    PORT=$(sed -n '1s#^listening on http://[^:]*:\([0-9]*\)$#\1#p' "$OUT/$name.stdout")
-    [ -n "$PORT" ] && return 0
-    sleep 0.1
-  done
-  echo "server_cpu.sh: $name did not start" >&2; cat "$OUT/$name.stderr" >&2; exit 1
-}
-start ours "$BIN/terrain-server" --port 0 --threads 64 --no-access-log "$ROOT/data"; OURS=$PORT; OURS_PID=$PID
-start baseline "$BIN/baseline-server" --port 0 --threads 64; BASE=$PORT; BASE_PID=$PID
+# shellcheck source=start_server.sh
+. "$ROOT/bench/http/start_server.sh"
+start_server "$OUT" ours "$BIN/terrain-server" --port 0 --threads 64 --no-access-log "$ROOT/data"; OURS=$PORT; OURS_PID=$PID
+start_server "$OUT" baseline "$BIN/baseline-server" --port 0 --threads 64; BASE=$PORT; BASE_PID=$PID
 ticks() { awk '{print $14 + $15}' "/proc/$1/stat"; }  # utime + stime, in clock ticks
 echo "ours pid $OURS_PID, baseline pid $BASE_PID; $(nproc) cores; $(uptime | sed 's/.*load average/load average/')"
 
