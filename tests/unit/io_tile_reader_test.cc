@@ -224,6 +224,44 @@ TEST(ImageTileTest, RowsPerStripPastTheImageLoadsUnlessItWouldCostGigabytes) {
                                         "which the image reader would read in a chunk of 14889 MB");
 }
 
+// Images are read in bands (1024 rows; 256 tiles across): every sample of
+// images of several bands each way, in strips and in tiles, with a data
+// window that does not start at (0, 0), must land where it belongs.
+TEST(ImageTileTest, ImagesOfManyBandsLoadSampleForSample) {
+  TempDir dir;
+  struct Case {
+    const char* name;
+    int width, height, tile_width, tile_height;  // 0: strips
+    int x, y;                 // the data window's origin
+  };
+  for (const Case& c : {Case{"tall.tif", 20, 3000, 0, 0, 0, 0}, Case{"tall-offset.tif", 20, 2100, 0, 0, 5, -7},
+                        Case{"wide-tiles.tif", 16 * 300, 40, 16, 16, 0, 0},
+                        Case{"tiles-offset.exr", 4 * 257 + 3, 1030, 4, 64, -3, 11}}) {
+    const std::string path = dir.File(c.name);
+    std::vector<float> px(size_t(c.width) * size_t(c.height));
+    for (size_t i = 0; i < px.size(); ++i) px[i] = float(i % 65521);  // distinct within any band
+    auto out = OIIO::ImageOutput::create(path);
+    ASSERT_TRUE(out) << OIIO::geterror();
+    OIIO::ImageSpec spec(c.width, c.height, 1, OIIO::TypeDesc::FLOAT);
+    spec.x = c.x;
+    spec.y = c.y;
+    spec.tile_width = c.tile_width;
+    spec.tile_height = c.tile_height;
+    ASSERT_TRUE(out->open(path, spec)) << out->geterror();
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, px.data())) << out->geterror();
+    ASSERT_TRUE(out->close());
+    Result<Tile> t = ReadImageTile(path, false);
+    ASSERT_TRUE(t.ok()) << t.status().message();
+    ASSERT_EQ(t->width(), c.width);
+    ASSERT_EQ(t->height(), c.height);
+    size_t wrong = 0;
+    for (int r = 0; r < c.height; ++r) {
+      for (int col = 0; col < c.width; ++col) wrong += t->RawAt(r, col) != px[size_t(r) * size_t(c.width) + size_t(col)];
+    }
+    EXPECT_EQ(wrong, 0u) << c.name;
+  }
+}
+
 TEST(ImageTileTest, GarbageIsNotAnImage) {
   TempDir dir;
   const std::string path = dir.Write("junk.png", {'n', 'o', 't', ' ', 'a', ' ', 'p', 'n', 'g'});
