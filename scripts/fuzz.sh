@@ -30,14 +30,15 @@ export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:allocator_may_return_null=0
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$PWD/fuzz/lsan.supp"   # third-party leaks only; the file says which
 
-# run_one TARGET: fuzz on $work/TARGET/corpus; the log is $work/TARGET/log,
-# any reproducer $work/TARGET/crash-* (or leak-, timeout-, oom-), and the
-# fuzzer's exit status $work/TARGET/status (written here, so a status is never
-# lost to the shell's bookkeeping of finished jobs).
+# run_one TARGET [SEEDS]: fuzz on $work/TARGET/corpus, a copy of SEEDS
+# (default fuzz/corpus/TARGET); the log is $work/TARGET/log, any reproducer
+# $work/TARGET/crash-* (or leak-, timeout-, oom-), and the fuzzer's exit
+# status $work/TARGET/status (written here, so a status is never lost to the
+# shell's bookkeeping of finished jobs).
 run_one() {
-  local t=$1 dir=$work/$1 dict=() status=0
+  local t=$1 seeds=${2:-fuzz/corpus/$1} dir=$work/$1 dict=() status=0
   mkdir -p "$dir/corpus"
-  cp -r fuzz/corpus/"$t"/. "$dir/corpus/"
+  cp -r "$seeds"/. "$dir/corpus/"
   case "$t" in fuzz_query_number|fuzz_points_json|fuzz_routes|fuzz_manifest) dict=(-dict=fuzz/json.dict) ;; esac
   # -max_len bounds one input (loaders: a few tiles' worth); -timeout a slow
   # input; -rss_limit_mb a run that allocates without bound.
@@ -62,15 +63,17 @@ done
 wait "${pids[@]}" || true
 for t in "${targets[@]}"; do
   status=$(cat "$work/$t/status" 2>/dev/null || echo 'none (the run did not finish)')
-  if [ "$status" != 0 ] && ! finding "$t"; then
-    # A non-zero exit with no reproducer and no report (seen once in CI, from
-    # a log that ended with the final stats): say so, keep that log, and run
-    # the target once more, which must then be clean. A real finding is never
-    # run again.
+  if [[ $status =~ ^[0-9]+$ ]] && ((status > 0 && status < 128)) && ! finding "$t" &&
+    grep -q 'stat::number_of_executed_units' "$work/$t/log"; then
+    # A non-zero exit (not a signal) after a run that printed its final
+    # stats, with no reproducer and no report (seen once in CI): say so, keep
+    # that run, and run the target once more from its corpus, so that every
+    # input it found is tried again; that run must be clean. A real finding,
+    # a signal or a cut-off log is never run again.
     echo "fuzz.sh: $t: exit status $status without a finding; its log ends:"
-    tail -5 "$work/$t/log"
+    tail -5 "$work/$t/log" || true
     mv "$work/$t" "$work/$t.first-run"
-    run_one "$t"
+    run_one "$t" "$work/$t.first-run/corpus"
     status=$(cat "$work/$t/status")
     echo "fuzz.sh: $t: run again: exit status $status (the first run's log: $work/$t.first-run/log)"
     keep_work=1

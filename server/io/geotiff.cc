@@ -407,7 +407,7 @@ Status CheckDeflateStreams(const std::string& path) {
   const char* kind = tiled ? "tile " : "strip ";
   for (uint32_t b = 0; b < blocks; ++b) {
     const uint64_t raw_bytes = TIFFGetStrileByteCount(tif, b);
-    if (raw_bytes == 0) continue;  // a sparse block: libtiff reads it as zeros
+    if (raw_bytes == 0) continue;  // no stream to check (libtiff refuses such a block when it is read)
     if (raw_bytes > file_bytes) {
       return DataLoss(path + ": " + kind + std::to_string(b) + " claims " + std::to_string(raw_bytes) +
                       " bytes, more than the file's " + std::to_string(file_bytes));
@@ -419,7 +419,12 @@ Status CheckDeflateStreams(const std::string& path) {
       const uint64_t first_row = uint64_t(b % strips_per_plane) * rows_per_strip;
       const uint64_t rows = std::min<uint64_t>(rows_per_strip, height > first_row ? height - first_row : 0);
       min_bytes = TIFFVStripSize64(tif, uint32_t(rows));
-      max_bytes = TIFFStripSize64(tif);
+      // A strip may be written whole, rows past the image's last included
+      // (libtiff drops them): up to RowsPerStrip rows. Inflating never gives
+      // more than about 1032 bytes a byte, so that bounds the work too.
+      max_bytes = uint64_t(std::min(double(TIFFScanlineSize64(tif)) * double(rows_per_strip),
+                                    1032.0 * double(raw_bytes) + 65536.0));
+      max_bytes = std::max(max_bytes, min_bytes);
     }
     raw.resize(size_t(raw_bytes));
     const tmsize_t read = tiled ? TIFFReadRawTile(tif, b, raw.data(), tmsize_t(raw_bytes))

@@ -95,8 +95,9 @@ Result<Tile> ReadImageAs(OIIO::ImageInput& in, const std::string& path, SampleTy
   if (!buffer.ok()) return buffer.status();
   TileBuffer<Sample> samples = std::move(buffer).value();
   // Channel range [0, 1): OIIO writes only the height channel, straight into
-  // the tile's own buffer. In bands of at most 1024 rows (and, tiled, 256
-  // tiles), each checked before the next: OIIO keeps one message for every
+  // the tile's own buffer. In bands of 1024 rows or fewer (tiled: 1024 rows
+  // or one row of tiles, and 256 tiles across), each checked before the
+  // next: OIIO keeps one message for every
   // row or tile that fails and aborts the process once they pass 16 MB (a
   // 266-byte TIFF claiming 4 million rows in one strip did, found by
   // fuzz_tiff_tile); a band's messages stay far below that.
@@ -104,7 +105,11 @@ Result<Tile> ReadImageAs(OIIO::ImageInput& in, const std::string& path, SampleTy
   const bool tiled = spec.tile_width > 0;
   // (Tile-aligned, or the image's edge: the sizes come from the header.)
   const int64_t tile_rows = std::max(spec.tile_height, 1);
-  const int band_rows = int(std::min<int64_t>(height, tiled ? std::max<int64_t>(1, 1024 / tile_rows) * tile_rows : 1024));
+  // Strips: 1024 rows, fewer if that would pass 64 MB of every channel's
+  // samples (OIIO reads a band's channels together). Tiles: a row of them.
+  const int64_t strip_rows = std::clamp<int64_t>((int64_t(64) << 20) / std::max<int64_t>(spec.scanline_bytes(true), 1), 1, 1024);
+  const int band_rows =
+      int(std::min<int64_t>(height, tiled ? std::max<int64_t>(1, 1024 / tile_rows) * tile_rows : strip_rows));
   const int band_cols = int(std::min<int64_t>(width, tiled ? 256 * int64_t(spec.tile_width) : width));
   constexpr int64_t kMaxInt = std::numeric_limits<int>::max();
   if (int64_t(spec.x) + width > kMaxInt || int64_t(spec.y) + height > kMaxInt || int64_t(spec.z) + 1 > kMaxInt) {
@@ -279,37 +284,69 @@ Status OpenHeightImage(const std::string& path, std::unique_ptr<OIIO::ImageInput
     return DataLoss(path + ": image has no pixels or no channels");
   }
   if (spec.depth > 1) return InvalidArgument(path + ": volume images (depth > 1) are not heightmaps");
-  // OpenImageIO 2.4 allocates what a header claims before it reads: a tile
-  // whole, and for strips a chunk of 64 MB or 256 rows, whichever is more,
-  // rounded up to a whole number of strips (64 rows if it names none), every
-  // channel included. A TIFF of 10 x 9 samples asked for 39 GB with
-  // RowsPerStrip 1951596546 and for 39 GB with tiles 620757008 samples wide,
-  // and one of 9 rows of 16 million samples for 8 GB (found by fuzz_tiff_tile).
-  // A buffer of over 1 GiB that is more than four times the height channel's
-  // own bytes (RGBA is four) is refused: more rows a strip than the image
-  // has is legal, and a large image in one strip still loads.
-  const double height_bytes = double(spec.width) * double(spec.height) * double(spec.channelformat(0).size());
-  const auto too_much = [&](double bytes) { return bytes > double(int64_t(1) << 30) && bytes > 4 * height_bytes; };
-  if (spec.tile_width > 0 && too_much(double(spec.tile_width) * double(std::max(spec.tile_height, 1)) *
-                                      double(std::max(spec.tile_depth, 1)) * double(spec.pixel_bytes(true)))) {
-    return DataLoss(path + ": a " + std::to_string(spec.width) + " x " + std::to_string(spec.height) +
-                    " image in tiles of " + std::to_string(spec.tile_width) + " x " + std::to_string(spec.tile_height) +
-                    " samples of " + std::to_string(spec.nchannels) + " channels, more than the image holds");
-  }
-  const int64_t named_rows = spec.get_int_attribute("tiff:RowsPerStrip", 0);
-  const int64_t rows_per_strip = named_rows > 0 ? named_rows : 64;
-  const double row_bytes = double(spec.scanline_bytes(true));
-  const int64_t rows_64_mb = int64_t(std::max(1.0, double(int64_t(1) << 26) / std::max(row_bytes, 1.0)));
-  const double chunk_rows =
-      std::ceil(double(std::max<int64_t>(rows_64_mb, 256)) / double(rows_per_strip)) * double(rows_per_strip);
-  const double chunk_bytes = chunk_rows * row_bytes;
-  if (spec.tile_width == 0 && too_much(chunk_bytes)) {
-    return DataLoss(path + ": a " + std::to_string(spec.width) + " x " + std::to_string(spec.height) + " image of " +
-                    std::to_string(spec.nchannels) + " channels in strips of " + std::to_string(rows_per_strip) +
-                    " rows, which the image reader would read in a chunk of " +
-                    std::to_string(int64_t(chunk_bytes / double(1 << 20))) + " MB");
+  // OpenImageIO keeps a TIFF's 32-bit tile size in an int: TileWidth
+  // 4294377488 became -589808 and its reader then divided by zero (SIGFPE,
+  // found by fuzz_tiff_tile). A tile needs a positive width and height.
+  if (spec.tile_width < 0 || spec.tile_height < 0 || spec.tile_depth < 0 ||
+      (spec.tile_width > 0) != (spec.tile_height > 0)) {
+    return DataLoss(path + ": tiles of " + std::to_string(uint32_t(spec.tile_width)) + " x " +
+                    std::to_string(uint32_t(spec.tile_height)) + " samples are out of range");
   }
   *out = std::move(in);
+  return Status::Ok();
+}
+
+// What OpenImageIO will allocate to read `spec`'s pixels, checked before it
+// does (ReadImageTile; a header read alone allocates nothing).
+Status CheckReadBuffers(const std::string& path, const OIIO::ImageSpec& spec) {
+  // OpenImageIO 2.4 allocates what a header claims before it reads, rows or
+  // tiles the image does not have included (found by fuzz_tiff_tile, on TIFFs
+  // of 10 x 9 samples): a tile twice over, zero-filled (tiles 620 million
+  // samples wide: 39 GB); and for strips a chunk of the height channel of 64 MB
+  // or 256 rows, whichever is more, rounded up to a whole number of strips (64
+  // rows if it names none): 39 GB for RowsPerStrip 1951596546, 8 GB for 9 rows
+  // of 16 million samples. Refused: a tile over 64 MB and over four times the
+  // whole image, or a chunk more than 256 MB past the image's rows. More rows a
+  // strip than the image has is legal, and a large image in one strip loads.
+  const double image_bytes = double(spec.image_bytes(true));
+  const double channel_row_bytes = double(spec.width) * double(spec.channelformat(0).size());
+  constexpr double kMiB = 1 << 20;
+  // No codec an image file uses gives more than about 1300 bytes a byte
+  // (deflate 1032, TIFF's LZW about 1300): a header claiming more samples
+  // than its file could hold is refused before anything is allocated for
+  // them (a 356-byte TIFF claimed 67108864 x 251 samples, found by
+  // fuzz_tiff_tile). The 256 MB allowance keeps any small file's claim legal.
+  std::error_code size_error;
+  const double file_bytes = double(fs::file_size(path, size_error));
+  if (!size_error && image_bytes > 256 * kMiB + 2048 * file_bytes) {
+    return DataLoss(path + ": claims " + std::to_string(spec.width) + " x " + std::to_string(spec.height) + " x " +
+                    std::to_string(spec.nchannels) + " samples (" + std::to_string(int64_t(image_bytes / kMiB)) +
+                    " MB), more than its " + std::to_string(int64_t(file_bytes)) + " bytes can hold");
+  }
+  if (spec.tile_width > 0) {
+    const double tile_bytes = double(spec.tile_width) * double(std::max(spec.tile_height, 1)) *
+                              double(std::max(spec.tile_depth, 1)) * double(spec.pixel_bytes(true));
+    if (tile_bytes > 64 * kMiB && tile_bytes > 4 * image_bytes) {
+      return DataLoss(path + ": a " + std::to_string(spec.width) + " x " + std::to_string(spec.height) +
+                      " image in tiles of " + std::to_string(spec.tile_width) + " x " +
+                      std::to_string(spec.tile_height) + " samples of " + std::to_string(spec.nchannels) +
+                      " channels, " + std::to_string(int64_t(tile_bytes / kMiB)) + " MB a tile");
+    }
+  } else {
+    const int64_t named_rows = spec.get_int_attribute("tiff:RowsPerStrip", 0);
+    const double rows_per_strip = double(named_rows > 0 ? named_rows : 64);
+    const double chunk_rows =
+        std::ceil(std::max(std::max(1.0, std::floor(64 * kMiB / std::max(channel_row_bytes, 1.0))), 256.0) /
+                  rows_per_strip) * rows_per_strip;
+    const double past_the_image = (chunk_rows - double(spec.height)) * channel_row_bytes;
+    if (past_the_image > 256 * kMiB) {
+      return DataLoss(path + ": a " + std::to_string(spec.width) + " x " + std::to_string(spec.height) +
+                      " image that the image reader would read in a chunk of " +
+                      std::to_string(int64_t(chunk_rows * channel_row_bytes / kMiB)) + " MB (" +
+                      std::to_string(int64_t(chunk_rows)) + " rows, for strips of " +
+                      std::to_string(int64_t(rows_per_strip)) + ")");
+    }
+  }
   return Status::Ok();
 }
 
@@ -321,6 +358,7 @@ Result<Tile> ReadImageTile(const std::string& path, bool flip_rows) {
     std::unique_ptr<OIIO::ImageInput> in;
     TERRAIN_RETURN_IF_ERROR(OpenHeightImage(path, &in));
     const OIIO::ImageSpec& spec = in->spec();
+    TERRAIN_RETURN_IF_ERROR(CheckReadBuffers(path, spec));
     const int w = spec.width, h = spec.height;
     switch (OIIO::TypeDesc::BASETYPE(spec.channelformat(0).basetype)) {
       case OIIO::TypeDesc::UINT8:

@@ -6,6 +6,7 @@
 
 #include <OpenImageIO/imageio.h>
 #include <tiffio.h>
+#include <zlib.h>
 
 #include <atomic>
 #include <bit>
@@ -155,8 +156,8 @@ void DamageTheMiddle(const std::string& path) {
 // OpenImageIO 2.4 decompresses 8- and 16-bit deflate strips itself and drops
 // zlib's error, and libtiff stops before a stream's checksum, so this damage
 // loaded as samples (docs/reliability.md). Every sample type, in strips and
-// in tiles, must refuse it, naming the file and the block, and must load the
-// undamaged file exactly.
+// in tiles, must refuse it in one line naming the file (and the block, or the
+// row where the decoder stopped), and must load the undamaged file exactly.
 TEST(ImageTileTest, DamagedDeflateTiffIsAnErrorForEverySampleType) {
   TempDir dir;
   auto check = [&]<typename T>(const char* name, OIIO::TypeDesc type) {
@@ -181,6 +182,33 @@ TEST(ImageTileTest, DamagedDeflateTiffIsAnErrorForEverySampleType) {
   check.operator()<uint16_t>("u16.tif", OIIO::TypeDesc::UINT16);
   check.operator()<int16_t>("i16.tif", OIIO::TypeDesc::INT16);
   check.operator()<float>("f32.tif", OIIO::TypeDesc::FLOAT);
+}
+
+// A strip may be written whole although the image ends inside it (RowsPerStrip
+// 16 over 9 rows, 16 rows deflated): libtiff and GDAL read it, and so must we.
+TEST(ImageTileTest, DeflateStripWrittenPastTheImagesLastRowLoads) {
+  TempDir dir;
+  const std::string path = dir.File("padded.tif");
+  TIFF* tif = TIFFOpen(path.c_str(), "w");
+  ASSERT_TRUE(tif);
+  TIFFSetField(tif, TIFFTAG_IMAGEWIDTH, 10u);
+  TIFFSetField(tif, TIFFTAG_IMAGELENGTH, 9u);
+  TIFFSetField(tif, TIFFTAG_BITSPERSAMPLE, 16);
+  TIFFSetField(tif, TIFFTAG_SAMPLESPERPIXEL, 1);
+  TIFFSetField(tif, TIFFTAG_PHOTOMETRIC, PHOTOMETRIC_MINISBLACK);
+  TIFFSetField(tif, TIFFTAG_COMPRESSION, COMPRESSION_ADOBE_DEFLATE);
+  TIFFSetField(tif, TIFFTAG_ROWSPERSTRIP, 16u);
+  std::vector<uint16_t> rows(16 * 10);
+  for (size_t i = 0; i < rows.size(); ++i) rows[i] = uint16_t(1000 + i);
+  // libtiff would trim the strip to the image's 9 rows; the raw write keeps all 16.
+  std::vector<unsigned char> packed(compressBound(uLong(rows.size() * 2)));
+  uLongf packed_size = uLongf(packed.size());
+  ASSERT_EQ(compress(packed.data(), &packed_size, reinterpret_cast<const Bytef*>(rows.data()), uLong(rows.size() * 2)), Z_OK);
+  ASSERT_EQ(TIFFWriteRawStrip(tif, 0, packed.data(), tmsize_t(packed_size)), tmsize_t(packed_size));
+  TIFFClose(tif);
+  Result<Tile> t = ReadImageTile(path, false);
+  ASSERT_TRUE(t.ok()) << t.status().message();
+  EXPECT_EQ(t->RawAt(8, 9), 1089);
 }
 
 // The check's own message, for the damage only it finds: the block, and zlib's word.
@@ -220,8 +248,9 @@ TEST(ImageTileTest, RowsPerStripPastTheImageLoadsUnlessItWouldCostGigabytes) {
   Result<Tile> t = ReadImageTile(path, false);
   ASSERT_FALSE(t.ok());
   EXPECT_EQ(t.status().code(), StatusCode::kDataLoss);
-  EXPECT_EQ(t.status().message(), path + ": a 4 x 3 image of 1 channels in strips of 1951596546 rows, "
-                                        "which the image reader would read in a chunk of 14889 MB");
+  // 1951596546 rows of 8 bytes: 15 612 772 368 bytes, what OpenImageIO asks for.
+  EXPECT_EQ(t.status().message(), path + ": a 4 x 3 image that the image reader would read in a chunk of "
+                                        "14889 MB (1951596546 rows, for strips of 1951596546)");
 }
 
 // Images are read in bands (1024 rows; 256 tiles across): every sample of
