@@ -378,7 +378,9 @@ std::string InflateWhole(const std::vector<unsigned char>& raw, uint64_t min_byt
   inflateEnd(&z);
   const std::string size = std::to_string(min_bytes) + " bytes";
   if (produced > max_bytes) return "decodes to more than its " + std::to_string(max_bytes) + " bytes";
-  if (rc == Z_STREAM_END) return produced >= min_bytes ? "" : "decodes to " + std::to_string(produced) + " of its " + size;
+  if (rc == Z_STREAM_END) {
+    return produced >= min_bytes ? "" : "decodes to " + std::to_string(produced) + " of its " + size;
+  }
   if (rc == Z_BUF_ERROR) return "ends before its deflate stream does";
   return zlib_message.empty() ? "is not a valid deflate stream (zlib error " + std::to_string(rc) + ")"
                               : "is damaged (zlib: " + zlib_message + ")";
@@ -433,7 +435,9 @@ Status CheckDeflateStreams(const std::string& path) {
       return DataLoss(path + ": cannot read " + kind + std::to_string(b) + ": " + f.error());
     }
     const std::string why = InflateWhole(raw, min_bytes, max_bytes, scratch);
-    if (!why.empty()) return DataLoss(path + ": " + kind + std::to_string(b) + " of " + std::to_string(blocks) + " " + why);
+    if (!why.empty()) {
+      return DataLoss(path + ": " + kind + std::to_string(b) + " of " + std::to_string(blocks) + " " + why);
+    }
   }
   return Status::Ok();
 }

@@ -97,17 +97,18 @@ Result<Tile> ReadImageAs(OIIO::ImageInput& in, const std::string& path, SampleTy
   // Channel range [0, 1): OIIO writes only the height channel, straight into
   // the tile's own buffer. In bands of 1024 rows or fewer (tiled: 1024 rows
   // or one row of tiles, and 256 tiles across), each checked before the
-  // next: OIIO keeps one message for every
-  // row or tile that fails and aborts the process once they pass 16 MB (a
-  // 266-byte TIFF claiming 4 million rows in one strip did, found by
-  // fuzz_tiff_tile); a band's messages stay far below that.
+  // next: OIIO keeps one message for every row or tile that fails and aborts
+  // the process once they pass 16 MB (a 266-byte TIFF claiming 4 million rows
+  // in one strip did, found by fuzz_tiff_tile); a band's messages stay far
+  // below that.
   const OIIO::ImageSpec& spec = in.spec();
   const bool tiled = spec.tile_width > 0;
   // (Tile-aligned, or the image's edge: the sizes come from the header.)
   const int64_t tile_rows = std::max(spec.tile_height, 1);
   // Strips: 1024 rows, fewer if that would pass 64 MB of every channel's
   // samples (OIIO reads a band's channels together). Tiles: a row of them.
-  const int64_t strip_rows = std::clamp<int64_t>((int64_t(64) << 20) / std::max<int64_t>(spec.scanline_bytes(true), 1), 1, 1024);
+  const int64_t all_channels_row = std::max<int64_t>(int64_t(spec.scanline_bytes(true)), 1);
+  const int64_t strip_rows = std::clamp<int64_t>((int64_t(64) << 20) / all_channels_row, 1, 1024);
   const int band_rows =
       int(std::min<int64_t>(height, tiled ? std::max<int64_t>(1, 1024 / tile_rows) * tile_rows : strip_rows));
   const int band_cols = int(std::min<int64_t>(width, tiled ? 256 * int64_t(spec.tile_width) : width));

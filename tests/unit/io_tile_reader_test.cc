@@ -203,7 +203,8 @@ TEST(ImageTileTest, DeflateStripWrittenPastTheImagesLastRowLoads) {
   // libtiff would trim the strip to the image's 9 rows; the raw write keeps all 16.
   std::vector<unsigned char> packed(compressBound(uLong(rows.size() * 2)));
   uLongf packed_size = uLongf(packed.size());
-  ASSERT_EQ(compress(packed.data(), &packed_size, reinterpret_cast<const Bytef*>(rows.data()), uLong(rows.size() * 2)), Z_OK);
+  ASSERT_EQ(compress(packed.data(), &packed_size, reinterpret_cast<const Bytef*>(rows.data()), uLong(rows.size() * 2)),
+            Z_OK);
   ASSERT_EQ(TIFFWriteRawStrip(tif, 0, packed.data(), tmsize_t(packed_size)), tmsize_t(packed_size));
   TIFFClose(tif);
   Result<Tile> t = ReadImageTile(path, false);
