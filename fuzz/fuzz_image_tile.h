@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 
 #include "io/tile_reader.h"
 #include "fuzz_util.h"
@@ -13,6 +14,13 @@ namespace terrain::fuzz {
 
 inline int ReadImageTileOf(const TempFile& file, const uint8_t* data, size_t size) {
   file.Write(data, size);
+  // Past 4 M samples the header alone: under ASan each band's read poisons a
+  // chunk of 64 MB or more that OpenImageIO allocates and frees, so a narrow
+  // image of 3.6 M rows took 4 s and its mutations passed the 10 s timeout
+  // (the release build reads it at once). tests/unit holds the larger claims.
+  if (auto header = ProbeTile(file.path(), std::nullopt); header.ok()) {
+    if (int64_t(header->width) * header->height > (int64_t(1) << 22)) return 0;
+  }
   const bool flip = size > 0 && (data[size - 1] & 1);
   auto tile = ReadImageTile(file.path(), flip);
   if (!tile.ok()) {

@@ -95,20 +95,20 @@ Result<Tile> ReadImageAs(OIIO::ImageInput& in, const std::string& path, SampleTy
   if (!buffer.ok()) return buffer.status();
   TileBuffer<Sample> samples = std::move(buffer).value();
   // Channel range [0, 1): OIIO writes only the height channel, straight into
-  // the tile's own buffer. In bands of 1024 rows or fewer (tiled: 1024 rows
-  // or one row of tiles, and 256 tiles across), each checked before the
-  // next: OIIO keeps one message for every row or tile that fails and aborts
+  // the tile's own buffer. In bands, each checked before the next: OIIO keeps
+  // one message (under 100 bytes) for every row or tile that fails and aborts
   // the process once they pass 16 MB (a 266-byte TIFF claiming 4 million rows
-  // in one strip did, found by fuzz_tiff_tile); a band's messages stay far
-  // below that.
+  // in one strip did, found by fuzz_tiff_tile). A band of strips is 65536 rows
+  // or 64 MB of every channel, whichever is less: each call also allocates a
+  // chunk of 64 MB or more, so narrow images want few, tall bands (3.6 million
+  // rows of 10 samples in 1024-row bands timed out under ASan). A band of tiles
+  // is 1024 rows or one row of tiles, and 256 tiles across.
   const OIIO::ImageSpec& spec = in.spec();
   const bool tiled = spec.tile_width > 0;
   // (Tile-aligned, or the image's edge: the sizes come from the header.)
   const int64_t tile_rows = std::max(spec.tile_height, 1);
-  // Strips: 1024 rows, fewer if that would pass 64 MB of every channel's
-  // samples (OIIO reads a band's channels together). Tiles: a row of them.
   const int64_t all_channels_row = std::max<int64_t>(int64_t(spec.scanline_bytes(true)), 1);
-  const int64_t strip_rows = std::clamp<int64_t>((int64_t(64) << 20) / all_channels_row, 1, 1024);
+  const int64_t strip_rows = std::clamp<int64_t>((int64_t(64) << 20) / all_channels_row, 1, 65536);
   const int band_rows =
       int(std::min<int64_t>(height, tiled ? std::max<int64_t>(1, 1024 / tile_rows) * tile_rows : strip_rows));
   const int band_cols = int(std::min<int64_t>(width, tiled ? 256 * int64_t(spec.tile_width) : width));

@@ -254,9 +254,10 @@ TEST(ImageTileTest, RowsPerStripPastTheImageLoadsUnlessItWouldCostGigabytes) {
                                         "14889 MB (1951596546 rows, for strips of 1951596546)");
 }
 
-// Images are read in bands (1024 rows; 256 tiles across): every sample of
-// images of several bands each way, in strips and in tiles, with a data
-// window that does not start at (0, 0), must land where it belongs.
+// Images are read in bands (strips: 65536 rows; tiles: 1024 rows, 256 tiles
+// across): every sample of images of several bands each way, in strips and in
+// tiles, with a data window that does not start at (0, 0), must land where it
+// belongs.
 TEST(ImageTileTest, ImagesOfManyBandsLoadSampleForSample) {
   TempDir dir;
   struct Case {
@@ -264,7 +265,7 @@ TEST(ImageTileTest, ImagesOfManyBandsLoadSampleForSample) {
     int width, height, tile_width, tile_height;  // 0: strips
     int x, y;                 // the data window's origin
   };
-  for (const Case& c : {Case{"tall.tif", 20, 3000, 0, 0, 0, 0}, Case{"tall-offset.tif", 20, 2100, 0, 0, 5, -7},
+  for (const Case& c : {Case{"tall.tif", 8, 140000, 0, 0, 0, 0}, Case{"tall-offset.tif", 8, 70000, 0, 0, 5, -7},
                         Case{"wide-tiles.tif", 16 * 300, 40, 16, 16, 0, 0},
                         Case{"tiles-offset.exr", 4 * 257 + 3, 1030, 4, 64, -3, 11}}) {
     const std::string path = dir.File(c.name);
