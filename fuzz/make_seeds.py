@@ -73,6 +73,56 @@ def tiff(width, height, sample_format, bits, samples, rows_per_strip=None, tile=
     return b"II*\0" + struct.pack("<I", ifd_at) + b"".join(blocks) + arrays + ifd
 
 
+def exr(width, height, channels, compression=0, tile=None, x0=0, y0=0):
+    """A single-part OpenEXR file: channels a list of (name, pixel_type, samples) with
+    pixel_type 0 uint32, 1 half, 2 float and samples row-major; in scanlines, or in
+    tile x tile tiles (one level). compression 0 none or 2 ZIPS (one scanline a block,
+    scanlines only); the data window starts at (x0, y0)."""
+    code = {0: "I", 1: "e", 2: "f"}
+    channels = sorted(channels)
+    def attribute(name, kind, value):
+        return name.encode() + b"\0" + kind.encode() + b"\0" + struct.pack("<i", len(value)) + value
+    chlist = b"".join(n.encode() + b"\0" + struct.pack("<iB3xii", t, 0, 1, 1) for n, t, _ in channels) + b"\0"
+    window = struct.pack("<4i", x0, y0, x0 + width - 1, y0 + height - 1)
+    header = (attribute("channels", "chlist", chlist) + attribute("compression", "compression", bytes([compression]))
+              + attribute("dataWindow", "box2i", window) + attribute("displayWindow", "box2i", window)
+              + attribute("lineOrder", "lineOrder", b"\0") + attribute("pixelAspectRatio", "float", struct.pack("<f", 1))
+              + attribute("screenWindowCenter", "v2f", struct.pack("<2f", 0, 0))
+              + attribute("screenWindowWidth", "float", struct.pack("<f", 1)))
+    if tile is not None:
+        header += attribute("tiles", "tiledesc", struct.pack("<IIB", tile, tile, 0))
+    header += b"\0"
+
+    def block(rows, cols):  # the pixels of these rows and columns, a row at a time, channel by channel
+        return b"".join(struct.pack("<%d%s" % (len(cols), code[t]), *[s[r * width + c] for c in cols])
+                        for r in rows for _, t, s in channels)
+
+    def zips(raw):  # OpenEXR's ZIP: bytes split into even and odd halves, deltas, then zlib
+        split = raw[0::2] + raw[1::2]
+        deltas = bytes([split[0]] + [(split[i] - split[i - 1] + 384) & 0xFF for i in range(1, len(split))]) if split else b""
+        packed = zlib.compress(deltas)
+        return packed if len(packed) < len(raw) else raw
+
+    chunks = []
+    if tile is None:
+        for r in range(height):
+            data = block([r], range(width))
+            data = zips(data) if compression == 2 else data
+            chunks.append(struct.pack("<ii", y0 + r, len(data)) + data)
+    else:
+        for tr in range(0, height, tile):
+            for tc in range(0, width, tile):
+                data = block(range(tr, min(height, tr + tile)), range(tc, min(width, tc + tile)))
+                chunks.append(struct.pack("<5i", tc // tile, tr // tile, 0, 0, len(data)) + data)
+    version = struct.pack("<I", 2 | (0x200 if tile is not None else 0))
+    start = 8 + len(header) + 8 * len(chunks)
+    offsets, at = [], start
+    for c in chunks:
+        offsets.append(at)
+        at += len(c)
+    return b"v/1\x01" + version + header + struct.pack("<%dQ" % len(chunks), *offsets) + b"".join(chunks)
+
+
 # --- fuzz_query_number: a number, or a decoded query string --------------------------------------
 for i, q in enumerate([
     "x=1000&z=-2500", "x=-5&z=5", "x=1e1&z=-0.5E-1", "lat=36.05&lon=-83.95", "x=1&x=2", "x=0&y=0",
@@ -168,4 +218,12 @@ write("fuzz_tiff_tile", "04_u16_tiles.tif", tiff(20, 18, 1, 16, [(r * 31 + c) % 
 damaged = bytearray(tiff(10, 9, 1, 16, [v * 250 for v in ramp], rows_per_strip=2))
 damaged[30] ^= 0x5A  # inside the first strip's stream
 write("fuzz_tiff_tile", "05_u16_damaged_strip.tif", bytes(damaged))
+
+# --- fuzz_exr_tile: OpenEXR files --------------------------------------------------------------------
+write("fuzz_exr_tile", "00_float_scanlines.exr", exr(10, 9, [("Y", 2, [v / 4 for v in ramp])]))
+write("fuzz_exr_tile", "01_half_zips.exr", exr(10, 9, [("Y", 1, [v / 8 for v in ramp])], compression=2))
+write("fuzz_exr_tile", "02_float_and_uint_window.exr",
+      exr(6, 5, [("A", 2, [v * 1.5 for v in range(30)]), ("Z", 0, list(range(30)))], x0=-3, y0=7))
+write("fuzz_exr_tile", "03_float_tiles.exr", exr(10, 9, [("Y", 2, [v - 50.5 for v in ramp])], tile=4))
+write("fuzz_exr_tile", "04_truncated.exr", exr(10, 9, [("Y", 2, [v / 4 for v in ramp])])[:200])
 print("seeds written under", ROOT)

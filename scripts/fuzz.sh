@@ -15,7 +15,7 @@ cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh clang libclang-rt-14-dev
 
 all_targets=(fuzz_query_number fuzz_points_json fuzz_points_binary fuzz_routes fuzz_manifest fuzz_raw_tile
-             fuzz_png_tile fuzz_tiff_tile)
+             fuzz_png_tile fuzz_tiff_tile fuzz_exr_tile)
 targets=("$@")
 ((${#targets[@]})) || targets=("${all_targets[@]}")
 seconds=${FUZZ_SECONDS:-20}

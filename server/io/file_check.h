@@ -26,4 +26,12 @@ inline Status CheckRegularFile(const std::string& path, const char* what) {
   return Status::Ok();
 }
 
+// The most bytes of samples an image file of `file_bytes` can hold. No codec
+// an image file uses gives more than about 1300 bytes a byte (deflate 1032,
+// TIFF's LZW about 1300), so a header claiming more is refused before
+// anything is allocated for it (a 356-byte TIFF claimed 67108864 x 251
+// samples, found by fuzz_tiff_tile). The 256 MB allowance keeps any small
+// file's claim legal.
+inline double MostImageBytesAFileHolds(double file_bytes) { return 256.0 * (1 << 20) + 2048 * file_bytes; }
+
 }  // namespace terrain

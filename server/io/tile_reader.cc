@@ -23,6 +23,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include "core/text.h"
+#include "io/exr_header.h"
 #include "io/file_check.h"
 #include "io/geotiff.h"
 
@@ -274,6 +275,7 @@ Status OpenHeightImage(const std::string& path, std::unique_ptr<OIIO::ImageInput
                            "; images are chosen by extension (.png, .tif, .exr, ...), RAW files are "
                            ".raw, .r16, .r32, .bin or .hgt");
   }
+  if (reader->second == "openexr") TERRAIN_RETURN_IF_ERROR(CheckExrHeaders(path));
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);
   OIIO::ImageSpec opened;
@@ -312,14 +314,9 @@ Status CheckReadBuffers(const std::string& path, const OIIO::ImageSpec& spec) {
   const double image_bytes = double(spec.image_bytes(true));
   const double channel_row_bytes = double(spec.width) * double(spec.channelformat(0).size());
   constexpr double kMiB = 1 << 20;
-  // No codec an image file uses gives more than about 1300 bytes a byte
-  // (deflate 1032, TIFF's LZW about 1300): a header claiming more samples
-  // than its file could hold is refused before anything is allocated for
-  // them (a 356-byte TIFF claimed 67108864 x 251 samples, found by
-  // fuzz_tiff_tile). The 256 MB allowance keeps any small file's claim legal.
   std::error_code size_error;
   const double file_bytes = double(fs::file_size(path, size_error));
-  if (!size_error && image_bytes > 256 * kMiB + 2048 * file_bytes) {
+  if (!size_error && image_bytes > MostImageBytesAFileHolds(file_bytes)) {
     return DataLoss(path + ": claims " + std::to_string(spec.width) + " x " + std::to_string(spec.height) + " x " +
                     std::to_string(spec.nchannels) + " samples (" + std::to_string(int64_t(image_bytes / kMiB)) +
                     " MB), more than its " + std::to_string(int64_t(file_bytes)) + " bytes can hold");

@@ -293,6 +293,159 @@ TEST(ImageTileTest, ImagesOfManyBandsLoadSampleForSample) {
   }
 }
 
+// An EXR with attributes of many types, in the compressions that keep every
+// bit, scanlines and tiles, one part and two: the header check must walk each
+// attribute as OpenEXR reads it and refuse none of them.
+std::string WriteExrWithAttributes(const std::string& path, const char* compression, int tile, int parts,
+                                   const std::vector<float>& px, int width, int height) {
+  auto out = OIIO::ImageOutput::create(path);
+  if (!out) return OIIO::geterror();
+  OIIO::ImageSpec spec(width, height, 1, OIIO::TypeDesc::FLOAT);
+  spec.tile_width = spec.tile_height = tile;
+  spec.attribute("compression", compression);
+  spec.attribute("Software", "terrain test");
+  spec.attribute("test:int", 42);
+  spec.attribute("test:float", 1.5f);
+  const double precise = 0.1;
+  spec.attribute("test:double", OIIO::TypeDesc::DOUBLE, &precise);
+  const float matrix[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 3, 4, 5, 1};
+  spec.attribute("worldToCamera", OIIO::TypeMatrix44, matrix);
+  const char* names[3] = {"north", "south", "a longer third string"};
+  spec.attribute("test:strings", OIIO::TypeDesc(OIIO::TypeDesc::STRING, 3), names);
+  const float weights[5] = {1, 2, 3, 4, 5};
+  spec.attribute("test:floats", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 5), weights);
+  const float where[3] = {1, 2, 3};
+  spec.attribute("test:v3f", OIIO::TypeVector, where);
+  const int grid[2] = {7, 9};
+  spec.attribute("test:v2i", OIIO::TypeDesc(OIIO::TypeDesc::INT, OIIO::TypeDesc::VEC2), grid);
+  const int fps[2] = {30000, 1001};
+  spec.attribute("FramesPerSecond", OIIO::TypeRational, fps);
+  const unsigned timecode[2] = {0x01020304, 0};
+  spec.attribute("smpte:TimeCode", OIIO::TypeTimeCode, timecode);
+  const int keycode[7] = {1, 2, 3, 4, 5, 4, 64};  // perfs a frame 1-15, a count 20-120
+  spec.attribute("smpte:KeyCode", OIIO::TypeKeyCode, keycode);
+  std::vector<OIIO::ImageSpec> specs(size_t(parts), spec);
+  for (int part = 0; part < parts; ++part) specs[size_t(part)].attribute("name", "part" + std::to_string(part));
+  if (!out->open(path, parts, specs.data())) return out->geterror();
+  for (int part = 0; part < parts; ++part) {
+    if (part > 0 && !out->open(path, specs[size_t(part)], OIIO::ImageOutput::AppendSubimage)) return out->geterror();
+    if (!out->write_image(OIIO::TypeDesc::FLOAT, px.data())) return out->geterror();
+  }
+  return out->close() ? "" : out->geterror();
+}
+
+TEST(ImageTileTest, ExrFilesWithAttributesOfManyTypesLoad) {
+  TempDir dir;
+  const int width = 37, height = 23;
+  std::vector<float> px(size_t(width) * height);
+  for (size_t i = 0; i < px.size(); ++i) px[i] = float(i) * 0.75f - 100;
+  int files = 0;
+  for (const char* compression : {"none", "rle", "zips", "zip", "piz"}) {
+    for (int tile : {0, 16}) {
+      for (int parts : {1, 2}) {
+        const std::string path = dir.File(std::string(compression) + "-" + std::to_string(tile) + "-" +
+                                          std::to_string(parts) + ".exr");
+        ASSERT_EQ(WriteExrWithAttributes(path, compression, tile, parts, px, width, height), "") << path;
+        std::ifstream in(path, std::ios::binary);
+        const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        // The types the check reads by their own rules, not by the size alone.
+        for (const char* type : {"chlist", "box2i", "m44f", "stringvector", "floatvector", "v3f", "v2i",
+                                 "rational", "timecode", "keycode", "double", "string"}) {
+          EXPECT_TRUE(Contains(bytes, std::string(type) + '\0')) << path << " has no " << type << " attribute";
+        }
+        Result<Tile> t = ReadImageTile(path, false);
+        ASSERT_TRUE(t.ok()) << t.status().message();
+        ASSERT_EQ(t->width(), width);
+        ASSERT_EQ(t->height(), height);
+        size_t wrong = 0;
+        for (int r = 0; r < height; ++r) {
+          for (int c = 0; c < width; ++c) wrong += t->RawAt(r, c) != px[size_t(r) * width + size_t(c)];
+        }
+        EXPECT_EQ(wrong, 0u) << path;
+        ++files;
+      }
+    }
+  }
+  EXPECT_EQ(files, 20);
+}
+
+// A header's sizes are checked before OpenEXR allocates by them (its readers
+// trust them: fuzz_exr_tile's inputs asked for 1.1-1.9 GB), and each refusal
+// names the attribute.
+TEST(ImageTileTest, DamagedExrHeadersAreRefusedNamingTheAttribute) {
+  TempDir dir;
+  const int width = 5, height = 4;
+  std::vector<float> px(size_t(width) * height, 7.5f);
+  const std::string good = dir.File("good.exr");
+  ASSERT_EQ(WriteExrWithAttributes(good, "zip", 0, 1, px, width, height), "");
+  std::ifstream in(good, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_TRUE(ReadImageTile(good, false).ok());
+  // The size field of attribute `name` of `type`, set to `size`.
+  const auto with_size = [&](const std::string& name, const std::string& type, uint32_t size) {
+    std::string damaged = bytes;
+    const size_t at = damaged.find(name + '\0' + type + '\0');
+    EXPECT_NE(at, std::string::npos) << name;
+    for (int i = 0; i < 4; ++i) damaged[at + name.size() + type.size() + 2 + size_t(i)] = char(size >> (8 * i));
+    return damaged;
+  };
+  const auto size_of = [&](const std::string& name, const std::string& type) {
+    const size_t at = bytes.find(name + '\0' + type + '\0') + name.size() + type.size() + 2;
+    return uint32_t(uint8_t(bytes[at])) | uint32_t(uint8_t(bytes[at + 1])) << 8 |
+           uint32_t(uint8_t(bytes[at + 2])) << 16 | uint32_t(uint8_t(bytes[at + 3])) << 24;
+  };
+  // The data window's four corners (x min, y min, x max, y max) set.
+  const auto with_window = [&](const std::string& from, int32_t x0, int32_t y0, int32_t x1, int32_t y1) {
+    std::string damaged = from;
+    const size_t at = damaged.find(std::string("dataWindow") + '\0' + "box2i" + '\0') + 11 + 6 + 4;
+    const int32_t corners[4] = {x0, y0, x1, y1};
+    for (int i = 0; i < 16; ++i) damaged[at + size_t(i)] = char(uint32_t(corners[i / 4]) >> (8 * (i % 4)));
+    return damaged;
+  };
+  const std::string tiled_path = dir.File("tiled.exr");
+  ASSERT_EQ(WriteExrWithAttributes(tiled_path, "zip", 16, 1, px, width, height), "");
+  std::ifstream tiled_in(tiled_path, std::ios::binary);
+  std::string tiled((std::istreambuf_iterator<char>(tiled_in)), std::istreambuf_iterator<char>());
+  ASSERT_TRUE(ReadImageTile(tiled_path, false).ok());
+  const size_t tiles_at = tiled.find(std::string("tiles") + '\0' + "tiledesc" + '\0') + 6 + 9 + 4;
+  for (size_t i = 0; i < 8; ++i) tiled[tiles_at + i] = '\0';  // 0 x 0 tiles
+  struct Case {
+    std::string name, bytes, why;
+  };
+  const uint32_t chlist = size_of("channels", "chlist");
+  const Case cases[] = {
+      {"huge.exr", with_size("Software", "string", 0x70000000u), "OpenEXR attribute 'Software' (string) claims "
+                                                                 "1879048192 bytes; the file has "},
+      {"negative.exr", with_size("Software", "string", 0xFFFFFFF0u), "'Software' (string) claims -16 bytes"},
+      {"box.exr", with_size("dataWindow", "box2i", 20), "OpenEXR attribute 'dataWindow' is not a well-formed box2i "
+                                                        "of 20 bytes"},
+      {"channels.exr", with_size("channels", "chlist", chlist - 1),
+       "OpenEXR attribute 'channels' is not a well-formed chlist of " + std::to_string(chlist - 1) + " bytes"},
+      {"strings.exr", with_size("test:strings", "stringvector", size_of("test:strings", "stringvector") + 2),
+       "'test:strings' is not a well-formed stringvector"},
+      {"cut.exr", bytes.substr(0, bytes.find("dataWindow") + 4),
+       "the name of attribute 6 is cut short by the file's end"},  // dataWindow, after five others
+      {"long.exr", bytes.substr(0, 8) + std::string(40, 'n') + '\0' + bytes.substr(8),
+       "OpenEXR header 0: the name of attribute 1 is over 31 bytes"},
+      // OpenEXR sizes a block's buffer and the offset table by the data window at open.
+      {"inverted.exr", with_window(bytes, 4, 0, 3, 3), "OpenEXR data window (4, 0) - (3, 3) is empty"},
+      // 16 rows (zip's block) of just under 128 MB: OpenEXR's own limit, 2 GB a block, lets it allocate them.
+      {"wide.exr", with_window(bytes, 0, 0, (1 << 25) - 1025, 3), "OpenEXR data window of 33553408 x 4 samples "
+                                                                  "claims 2047 MB in 1 blocks, more than its "},
+      {"tall.exr", with_window(bytes, 0, -(1 << 30), 4, 1 << 30), "OpenEXR data window of 5 x 2147483649 samples "
+                                                                  "claims 40960 MB in 134217729 blocks"},
+      {"tiles.exr", tiled, "OpenEXR tiles of 0 x 0 samples are out of range"},
+  };
+  for (const Case& c : cases) {
+    const std::string path = dir.Write(c.name, c.bytes);
+    Result<Tile> t = ReadImageTile(path, false);
+    ASSERT_FALSE(t.ok()) << c.name;
+    EXPECT_EQ(t.status().code(), StatusCode::kDataLoss) << c.name;
+    EXPECT_TRUE(Contains(t.status().message(), path + ": " ) && Contains(t.status().message(), c.why))
+        << c.name << ": " << t.status().message();
+  }
+}
+
 TEST(ImageTileTest, GarbageIsNotAnImage) {
   TempDir dir;
   const std::string path = dir.Write("junk.png", {'n', 'o', 't', ' ', 'a', ' ', 'p', 'n', 'g'});
