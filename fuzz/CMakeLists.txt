@@ -26,8 +26,10 @@ add_terrain_fuzzer(fuzz_raw_tile LIBS terrain::io)
 add_terrain_fuzzer(fuzz_png_tile LIBS terrain::io)
 add_terrain_fuzzer(fuzz_tiff_tile LIBS terrain::io)
 add_terrain_fuzzer(fuzz_exr_tile LIBS terrain::io)
+# Not in scripts/fuzz.sh's default list (the file says why); run by hand.
+add_terrain_fuzzer(fuzz_other_image_tile LIBS terrain::io)
 
 # All of them: cmake --build build-fuzz --target fuzzers
 add_custom_target(fuzzers DEPENDS fuzz_query_number fuzz_points_json fuzz_points_binary fuzz_routes
                                   fuzz_manifest fuzz_raw_tile fuzz_png_tile fuzz_tiff_tile
-                                  fuzz_exr_tile)
+                                  fuzz_exr_tile fuzz_other_image_tile)

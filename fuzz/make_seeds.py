@@ -5,6 +5,10 @@ The seeds are small valid (and a few nearly valid) inputs, so each fuzzer
 starts from the shapes the code really takes. Rerun after changing an input
 format; it only rewrites the seed_* files (regression inputs, crash_* files,
 are left alone).
+
+fuzz/corpus/fuzz_other_image_tile/oiio_* are not written here: OpenImageIO 2.4's own writers
+made them (5 x 4 ramps of 1 and 3 channels, asked for as uint8, uint16 and float, in every
+format among the target's extensions that has a writer), each behind its selector byte.
 """
 import os
 import struct

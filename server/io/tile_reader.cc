@@ -219,14 +219,35 @@ Status RawDimensions(const std::string& path, const RawFormat& format, std::uint
   return Status::Ok();
 }
 
+// Readers of OpenImageIO 2.4 that crashed the release server (found by
+// fuzz_other_image_tile), and how, for the message that refuses their files.
+struct RefusedReader {
+  const char* format;
+  const char* why;
+};
+constexpr RefusedReader kRefusedReaders[] = {
+    {"ico", "OpenImageIO 2.4's icon reader writes past its buffer, even on valid files"},
+    {"gif", "OpenImageIO 2.4's GIF reader zero-fills what a header claims before it reads: 1.1 GB for a "
+            "461-byte file"},
+    {"iff", "OpenImageIO 2.4's IFF reader crashed on a 105-byte damaged file"},
+    {"sgi", "OpenImageIO 2.4's SGI reader crashed on a 108-byte damaged file"},
+    {"rla", "OpenImageIO 2.4's RLA reader aborted the process on a 928-byte damaged file"},
+};
+
+struct ImageReader {
+  std::string format;             // OpenImageIO's name for it
+  const char* refused = nullptr;  // why it never reads a tile, if it does not
+};
+
 // OIIO's image readers by file extension ("tif" -> "tiff"), from its
 // extension_list attribute ("tiff:tif,tiff,...;png:png;..."). Left out: the
 // camera-photograph reader (LibRaw demosaics sensor data and, given a damaged
 // file, allocated gigabytes), the video reader and OIIO's test reader
-// ("null" opens anything as zeros); none of them reads a heightmap.
-const std::map<std::string, std::string>& ImageReadersByExtension() {
-  static const std::map<std::string, std::string> readers = [] {
-    std::map<std::string, std::string> by_extension;
+// ("null" opens anything as zeros); none of them reads a heightmap. The
+// refused readers are kept, to name the reason.
+const std::map<std::string, ImageReader>& ImageReadersByExtension() {
+  static const std::map<std::string, ImageReader> readers = [] {
+    std::map<std::string, ImageReader> by_extension;
     std::string list;
     OIIO::getattribute("extension_list", list);
     size_t begin = 0;
@@ -237,13 +258,18 @@ const std::map<std::string, std::string>& ImageReadersByExtension() {
       begin = end + 1;
       const size_t colon = entry.find(':');
       if (colon == std::string::npos) continue;
-      const std::string format = entry.substr(0, colon);
-      if (format == "raw" || format == "ffmpeg" || format == "null" || format == "term") continue;
+      ImageReader reader{entry.substr(0, colon)};
+      if (reader.format == "raw" || reader.format == "ffmpeg" || reader.format == "null" || reader.format == "term") {
+        continue;
+      }
+      for (const RefusedReader& refused : kRefusedReaders) {
+        if (reader.format == refused.format) reader.refused = refused.why;
+      }
       size_t e = colon + 1;
       while (e < entry.size()) {
         size_t comma = entry.find(',', e);
         if (comma == std::string::npos) comma = entry.size();
-        if (comma > e) by_extension.emplace(entry.substr(e, comma - e), format);
+        if (comma > e) by_extension.emplace(entry.substr(e, comma - e), reader);
         e = comma + 1;
       }
     }
@@ -267,7 +293,11 @@ Status OpenHeightImage(const std::string& path, std::unique_ptr<OIIO::ImageInput
   const std::string ext = LowerAscii(fs::path(path).extension().string());
   const auto& readers = ImageReadersByExtension();
   const auto reader = ext.size() > 1 ? readers.find(ext.substr(1)) : readers.end();
-  auto in = reader != readers.end() ? OIIO::ImageInput::create(reader->second) : nullptr;
+  if (reader != readers.end() && reader->second.refused) {
+    return InvalidArgument(path + ": '" + ext + "' files are not read as heightmaps: " + reader->second.refused +
+                           "; convert it to PNG, TIFF or EXR");
+  }
+  auto in = reader != readers.end() ? OIIO::ImageInput::create(reader->second.format) : nullptr;
   if (!in) {
     OIIO::geterror();  // clear create()'s message, if any; ours names the file
     return InvalidArgument(path + ": no image reader for " +
@@ -275,7 +305,7 @@ Status OpenHeightImage(const std::string& path, std::unique_ptr<OIIO::ImageInput
                            "; images are chosen by extension (.png, .tif, .exr, ...), RAW files are "
                            ".raw, .r16, .r32, .bin or .hgt");
   }
-  if (reader->second == "openexr") TERRAIN_RETURN_IF_ERROR(CheckExrHeaders(path));
+  if (reader->second.format == "openexr") TERRAIN_RETURN_IF_ERROR(CheckExrHeaders(path));
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);
   OIIO::ImageSpec opened;

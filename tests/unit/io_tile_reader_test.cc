@@ -9,6 +9,8 @@
 #include <zlib.h>
 
 #include <atomic>
+#include <cctype>
+#include <cmath>
 #include <bit>
 #include <cstdint>
 #include <filesystem>
@@ -47,6 +49,11 @@ void WriteImage(const std::string& path, int width, int height, int channels, OI
 }
 
 bool Contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+std::string LowerAsciiForTest(std::string s) {
+  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
 
 TEST(ImageTileTest, ReadsRowMajorNorthFirstAndFlips) {
   TempDir dir;
@@ -499,6 +506,91 @@ TEST(ImageTileTest, ExtensionWithoutAReaderIsRefusedBeforeReading) {
   EXPECT_TRUE(Contains(t.status().message(), "'.xyz' files")) << t.status().message();
   t = ReadImageTile(dir.File("heights"), false);
   EXPECT_TRUE(Contains(t.status().message(), "a file without an extension")) << t.status().message();
+}
+
+// "And what else it reads" (the spec): formats besides PNG, TIFF and EXR
+// load sample for sample, each at its own depth.
+TEST(ImageTileTest, OtherFormatsLoadSampleForSample) {
+  TempDir dir;
+  const int width = 7, height = 5;
+  std::vector<uint16_t> ramp(size_t(width) * height);
+  for (size_t i = 0; i < ramp.size(); ++i) ramp[i] = uint16_t(i * 1811 % 65536);
+  struct Case {
+    const char* name;
+    OIIO::TypeDesc type;
+    SampleType loaded;
+    double scale;  // a written 16-bit sample's value as loaded
+  };
+  for (const Case& c : {Case{"h.bmp", OIIO::TypeDesc::UINT8, SampleType::kU8, 1.0 / 257},
+                        Case{"h.tga", OIIO::TypeDesc::UINT8, SampleType::kU8, 1.0 / 257},
+                        Case{"h.fits", OIIO::TypeDesc::FLOAT, SampleType::kF32, 1.0 / 65535},
+                        Case{"h.zfile", OIIO::TypeDesc::FLOAT, SampleType::kF32, 1.0 / 65535}}) {
+    const std::string path = dir.File(c.name);
+    auto out = OIIO::ImageOutput::create(path);
+    ASSERT_TRUE(out) << OIIO::geterror();
+    ASSERT_TRUE(out->open(path, OIIO::ImageSpec(width, height, 1, c.type))) << out->geterror();
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT16, ramp.data())) << out->geterror();
+    ASSERT_TRUE(out->close());
+    Result<Tile> t = ReadImageTile(path, false);
+    ASSERT_TRUE(t.ok()) << t.status().message();
+    EXPECT_EQ(t->type(), c.loaded) << c.name;
+    ASSERT_EQ(t->width(), width);
+    ASSERT_EQ(t->height(), height);
+    size_t wrong = 0;
+    for (int r = 0; r < height; ++r) {
+      for (int col = 0; col < width; ++col) {
+        const double expected = ramp[size_t(r) * width + size_t(col)] * c.scale;
+        const double tolerance = c.loaded == SampleType::kF32 ? 1e-6 : 0.5;  // 8 bits: rounded
+        wrong += std::abs(t->RawAt(r, col) - expected) > tolerance;
+      }
+    }
+    EXPECT_EQ(wrong, 0u) << c.name;
+  }
+  // A 16-bit PGM written by hand (OpenImageIO 2.4's PNM writer scrambles 16-bit samples): big-endian.
+  // Its reader rescales through float and truncates, so 61574 comes back as 61573: within one unit,
+  // as README.md says.
+  std::string pgm = "P5\n" + std::to_string(width) + " " + std::to_string(height) + "\n65535\n";
+  for (uint16_t v : ramp) pgm += {char(v >> 8), char(v & 0xFF)};
+  Result<Tile> t = ReadImageTile(dir.Write("h.pgm", pgm), false);
+  ASSERT_TRUE(t.ok()) << t.status().message();
+  EXPECT_EQ(t->type(), SampleType::kU16);
+  size_t wrong = 0;
+  for (int r = 0; r < height; ++r) {
+    for (int col = 0; col < width; ++col) {
+      const double expected = ramp[size_t(r) * width + size_t(col)];
+      wrong += t->RawAt(r, col) > expected || t->RawAt(r, col) < expected - 1;
+    }
+  }
+  EXPECT_EQ(wrong, 0u) << "h.pgm";
+  EXPECT_EQ(t->RawAt(height - 1, width - 1), 61573);  // 61574 written: when OpenImageIO fixes this, say so
+}
+
+// The readers that crashed the release server are refused by name, before
+// they read a byte, even for valid files; the message says why and what to do.
+TEST(ImageTileTest, ReadersThatCrashedAreRefusedByName) {
+  TempDir dir;
+  const std::vector<uint8_t> ramp = {0, 40, 80, 120, 160, 200};
+  for (const char* name : {"h.ico", "h.gif", "h.iff", "h.sgi", "h.rla", "H.GIF"}) {
+    const std::string path = dir.File(name);
+    const std::string written = dir.File(std::string("written-") + LowerAsciiForTest(name));
+    auto out = OIIO::ImageOutput::create(written);
+    ASSERT_TRUE(out) << name << ": " << OIIO::geterror();
+    ASSERT_TRUE(out->open(written, OIIO::ImageSpec(3, 2, 3, OIIO::TypeDesc::UINT8))) << out->geterror();
+    std::vector<uint8_t> rgb;
+    for (uint8_t v : ramp) rgb.insert(rgb.end(), {v, v, v});
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, rgb.data())) << out->geterror();
+    ASSERT_TRUE(out->close());
+    fs::rename(written, path);
+    Result<Tile> t = ReadImageTile(path, false);
+    ASSERT_FALSE(t.ok()) << name;
+    EXPECT_EQ(t.status().code(), StatusCode::kInvalidArgument) << name;
+    const std::string& msg = t.status().message();
+    EXPECT_TRUE(Contains(msg, path + ": '" + LowerAsciiForTest(fs::path(name).extension().string()) +
+                                  "' files are not read as heightmaps: OpenImageIO 2.4's "))
+        << msg;
+    EXPECT_TRUE(Contains(msg, "; convert it to PNG, TIFF or EXR")) << msg;
+    EXPECT_FALSE(ProbeTile(path, std::nullopt).ok()) << name;  // a lazy terrain's header read too
+  }
 }
 
 // OIIO's create() takes a name it does not know as a file name and tries
