@@ -8,7 +8,8 @@ are left alone).
 
 fuzz/corpus/fuzz_other_image_tile/oiio_* are not written here: OpenImageIO 2.4's own writers
 made them (5 x 4 ramps of 1 and 3 channels, asked for as uint8, uint16 and float, in every
-format among the target's extensions that has a writer), each behind its selector byte.
+format among the target's extensions that has a writer), each behind its selector byte; its
+handmade_* seeds (DDS and PFM, which have no writer there) were written by hand the same way.
 """
 import os
 import struct

@@ -28,7 +28,7 @@ target_include_directories(terrain_geotiff SYSTEM INTERFACE ${GEOTIFF_INCLUDE_DI
 target_link_libraries(terrain_geotiff INTERFACE ${GEOTIFF_LIBRARY} PkgConfig::LIBTIFF ZLIB::ZLIB)
 
 add_library(terrain_io STATIC
-  exr_header.cc
+  image_headers.cc
   geotiff.cc
   hgt_folder.cc
   manifest.cc

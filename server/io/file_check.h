@@ -26,12 +26,18 @@ inline Status CheckRegularFile(const std::string& path, const char* what) {
   return Status::Ok();
 }
 
-// The most bytes of samples an image file of `file_bytes` can hold. No codec
-// an image file uses gives more than about 1300 bytes a byte (deflate 1032,
-// TIFF's LZW about 1300), so a header claiming more is refused before
-// anything is allocated for it (a 356-byte TIFF claimed 67108864 x 251
+// The most bytes of samples an image file of `file_bytes` can hold, at
+// `bytes_a_byte` of samples for each byte of file. Deflate gives at most
+// 1032 and TIFF's LZW about 1300, so 2048 serves every format but one: EXR's
+// DWAA and DWAB, which packed flat 4096 x 4096 images at 3538-19124 bytes a
+// byte (measured by a review), take 32768. A header claiming more is refused
+// before anything is allocated for it (a 356-byte TIFF claimed 67108864 x 251
 // samples, found by fuzz_tiff_tile). The 256 MB allowance keeps any small
 // file's claim legal.
-inline double MostImageBytesAFileHolds(double file_bytes) { return 256.0 * (1 << 20) + 2048 * file_bytes; }
+constexpr double kMostBytesAByte = 2048;
+constexpr double kMostBytesAByteDwa = 32768;
+inline double MostImageBytesAFileHolds(double file_bytes, double bytes_a_byte = kMostBytesAByte) {
+  return 256.0 * (1 << 20) + bytes_a_byte * file_bytes;
+}
 
 }  // namespace terrain

@@ -23,9 +23,9 @@
 #include <OpenImageIO/imageio.h>
 
 #include "core/text.h"
-#include "io/exr_header.h"
 #include "io/file_check.h"
 #include "io/geotiff.h"
+#include "io/image_headers.h"
 
 namespace terrain {
 namespace {
@@ -232,6 +232,8 @@ constexpr RefusedReader kRefusedReaders[] = {
     {"iff", "OpenImageIO 2.4's IFF reader crashed on a 105-byte damaged file"},
     {"sgi", "OpenImageIO 2.4's SGI reader crashed on a 108-byte damaged file"},
     {"rla", "OpenImageIO 2.4's RLA reader aborted the process on a 928-byte damaged file"},
+    {"heif", "OpenImageIO 2.4's HEIF reader (libheif) took 1.1 GB and 5.6 s on a 606-byte damaged file"},
+    {"dds", "OpenImageIO 2.4's DDS reader died of SIGFPE on a 266-byte damaged file"},
 };
 
 struct ImageReader {
@@ -305,7 +307,7 @@ Status OpenHeightImage(const std::string& path, std::unique_ptr<OIIO::ImageInput
                            "; images are chosen by extension (.png, .tif, .exr, ...), RAW files are "
                            ".raw, .r16, .r32, .bin or .hgt");
   }
-  if (reader->second.format == "openexr") TERRAIN_RETURN_IF_ERROR(CheckExrHeaders(path));
+  TERRAIN_RETURN_IF_ERROR(CheckImageHeader(path, reader->second.format));
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);
   OIIO::ImageSpec opened;
@@ -346,7 +348,8 @@ Status CheckReadBuffers(const std::string& path, const OIIO::ImageSpec& spec) {
   constexpr double kMiB = 1 << 20;
   std::error_code size_error;
   const double file_bytes = double(fs::file_size(path, size_error));
-  if (!size_error && image_bytes > MostImageBytesAFileHolds(file_bytes)) {
+  const bool dwa = std::string(spec.get_string_attribute("compression")).starts_with("dwa");  // EXR's DWAA, DWAB
+  if (!size_error && image_bytes > MostImageBytesAFileHolds(file_bytes, dwa ? kMostBytesAByteDwa : kMostBytesAByte)) {
     return DataLoss(path + ": claims " + std::to_string(spec.width) + " x " + std::to_string(spec.height) + " x " +
                     std::to_string(spec.nchannels) + " samples (" + std::to_string(int64_t(image_bytes / kMiB)) +
                     " MB), more than its " + std::to_string(int64_t(file_bytes)) + " bytes can hold");

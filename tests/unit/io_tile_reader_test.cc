@@ -50,6 +50,13 @@ void WriteImage(const std::string& path, int width, int height, int channels, OI
 
 bool Contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
+// `bytes` with the first attribute named `name` (of its own type) renamed.
+std::string Renamed(std::string bytes, const std::string& name, const std::string& to) {
+  const size_t at = bytes.find(name + '\0' + name + '\0');
+  if (at != std::string::npos && to.size() == name.size()) bytes.replace(at, name.size(), to);
+  return bytes;
+}
+
 std::string LowerAsciiForTest(std::string s) {
   for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
   return s;
@@ -404,11 +411,21 @@ TEST(ImageTileTest, DamagedExrHeadersAreRefusedNamingTheAttribute) {
   // The data window's four corners (x min, y min, x max, y max) set.
   const auto with_window = [&](const std::string& from, int32_t x0, int32_t y0, int32_t x1, int32_t y1) {
     std::string damaged = from;
-    const size_t at = damaged.find(std::string("dataWindow") + '\0' + "box2i" + '\0') + 11 + 6 + 4;
+    const size_t at = damaged.rfind(std::string("dataWindow") + '\0' + "box2i" + '\0') + 11 + 6 + 4;  // the last part's
     const int32_t corners[4] = {x0, y0, x1, y1};
     for (int i = 0; i < 16; ++i) damaged[at + size_t(i)] = char(uint32_t(corners[i / 4]) >> (8 * (i % 4)));
     return damaged;
   };
+  // Two parts: the second's window set wide still loads the first (only the
+  // first is read), but its offset table must be in the file.
+  const std::string two_parts_path = dir.File("two-parts.exr");
+  ASSERT_EQ(WriteExrWithAttributes(two_parts_path, "zip", 0, 2, px, width, height), "");
+  std::ifstream two_parts_in(two_parts_path, std::ios::binary);
+  const std::string two_parts((std::istreambuf_iterator<char>(two_parts_in)), std::istreambuf_iterator<char>());
+  Result<Tile> first_part = ReadImageTile(dir.Write("wide-second-part.exr",
+                                                    with_window(two_parts, 0, 0, (1 << 25) - 1025, 3)), false);
+  ASSERT_TRUE(first_part.ok()) << first_part.status().message();
+  EXPECT_EQ(first_part->RawAt(3, 4), 7.5);
   const std::string tiled_path = dir.File("tiled.exr");
   ASSERT_EQ(WriteExrWithAttributes(tiled_path, "zip", 16, 1, px, width, height), "");
   std::ifstream tiled_in(tiled_path, std::ios::binary);
@@ -430,17 +447,21 @@ TEST(ImageTileTest, DamagedExrHeadersAreRefusedNamingTheAttribute) {
        "OpenEXR attribute 'channels' is not a well-formed chlist of " + std::to_string(chlist - 1) + " bytes"},
       {"strings.exr", with_size("test:strings", "stringvector", size_of("test:strings", "stringvector") + 2),
        "'test:strings' is not a well-formed stringvector"},
-      {"cut.exr", bytes.substr(0, bytes.find("dataWindow") + 4),
-       "the name of attribute 6 is cut short by the file's end"},  // dataWindow, after five others
-      {"long.exr", bytes.substr(0, 8) + std::string(40, 'n') + '\0' + bytes.substr(8),
-       "OpenEXR header 0: the name of attribute 1 is over 31 bytes"},
-      // OpenEXR sizes a block's buffer and the offset table by the data window at open.
+      {"cut.exr", bytes.substr(0, bytes.find("dataWindow") + 4), "is cut short by the file's end"},
+      {"long.exr", bytes.substr(0, 8) + std::string(300, 'n') + '\0' + bytes.substr(8),
+       "OpenEXR header 0: the name of attribute 1 is over 255 bytes"},
+      // At open, OpenEXR reads the offset table and allocates a block's buffer by the data window.
       {"inverted.exr", with_window(bytes, 4, 0, 3, 3), "OpenEXR data window (4, 0) - (3, 3) is empty"},
       // 16 rows (zip's block) of just under 128 MB: OpenEXR's own limit, 2 GB a block, lets it allocate them.
       {"wide.exr", with_window(bytes, 0, 0, (1 << 25) - 1025, 3), "OpenEXR data window of 33553408 x 4 samples "
-                                                                  "claims 2047 MB in 1 blocks, more than its "},
+                                                                  "is read in blocks of 2047 MB, more than its "},
+      // A header naming no compression is ZIP to OpenEXR (the fuzzer's file renamed its attribute).
+      {"unnamed.exr", Renamed(with_window(bytes, 0, 0, (1 << 25) - 1025, 3), "compression", "cxmpression"),
+       "OpenEXR data window of 33553408 x 4 samples is read in blocks of 2047 MB"},
       {"tall.exr", with_window(bytes, 0, -(1 << 30), 4, 1 << 30), "OpenEXR data window of 5 x 2147483649 samples "
-                                                                  "claims 40960 MB in 134217729 blocks"},
+                                                                  "needs 1024 MB of offset tables, more than its "},
+      {"parts.exr", with_window(two_parts, 0, -(1 << 30), 4, 1 << 30), "OpenEXR part 1's data window of 5 x "
+                                                                       "2147483649 samples needs 1024 MB"},
       {"tiles.exr", tiled, "OpenEXR tiles of 0 x 0 samples are out of range"},
   };
   for (const Case& c : cases) {
@@ -565,22 +586,77 @@ TEST(ImageTileTest, OtherFormatsLoadSampleForSample) {
   EXPECT_EQ(t->RawAt(height - 1, width - 1), 61573);  // 61574 written: when OpenImageIO fixes this, say so
 }
 
+// OpenImageIO's BMP reader zero-fills an RLE image's claimed pixels at open:
+// 1.3 GB for a 55-byte file (found by fuzz_other_image_tile). A header
+// claiming more than its file can hold is refused before that; legal BMPs,
+// top-down ones included, load.
+TEST(ImageTileTest, BmpClaimingMoreThanItsFileHoldsIsRefusedAtOpen) {
+  TempDir dir;
+  const std::string good = dir.File("good.bmp");
+  WriteImage(good, 5, 4, 1, OIIO::TypeDesc::UINT8, std::vector<uint8_t>(20, 9));
+  ASSERT_TRUE(ReadImageTile(good, false).ok());
+  std::ifstream in(good, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto with_size = [&](int32_t width, int32_t height) {
+    std::string b = bytes;
+    for (int i = 0; i < 4; ++i) {
+      b[18 + size_t(i)] = char(uint32_t(width) >> (8 * i));
+      b[22 + size_t(i)] = char(uint32_t(height) >> (8 * i));
+    }
+    return b;
+  };
+  Result<Tile> top_down = ReadImageTile(dir.Write("top-down.bmp", with_size(5, -4)), false);
+  EXPECT_TRUE(top_down.ok()) << top_down.status().message();
+  // The fuzzer's input, less its selector byte: 1 x 1275068416 pixels, RLE.
+  const std::string found_hex =
+      "424d76000000000000003600000028000000010000000000004c010018000200000036000000280000000500000004002f"
+      "2b263c373300";
+  std::string found;
+  for (size_t i = 0; i + 1 < found_hex.size(); i += 2) found += char(std::stoi(found_hex.substr(i, 2), nullptr, 16));
+  struct Case {
+    std::string name, bytes, why;
+  };
+  for (const Case& c : {Case{"found.bmp", found, "BMP header claims 1 x 1275068416 pixels (4864 MB), more than its "
+                                                 "55 bytes can hold"},
+                        Case{"wide.bmp", with_size(100000, -100000), "BMP header claims 100000 x 100000 pixels "}}) {
+    const std::string path = dir.Write(c.name, c.bytes);
+    Result<Tile> t = ReadImageTile(path, false);
+    ASSERT_FALSE(t.ok()) << c.name;
+    EXPECT_EQ(t.status().code(), StatusCode::kDataLoss) << c.name;
+    EXPECT_TRUE(Contains(t.status().message(), path + ": " + c.why)) << t.status().message();
+    EXPECT_FALSE(ProbeTile(path, std::nullopt).ok()) << c.name;
+  }
+}
+
 // The readers that crashed the release server are refused by name, before
 // they read a byte, even for valid files; the message says why and what to do.
 TEST(ImageTileTest, ReadersThatCrashedAreRefusedByName) {
   TempDir dir;
-  const std::vector<uint8_t> ramp = {0, 40, 80, 120, 160, 200};
-  for (const char* name : {"h.ico", "h.gif", "h.iff", "h.sgi", "h.rla", "H.GIF"}) {
-    const std::string path = dir.File(name);
-    const std::string written = dir.File(std::string("written-") + LowerAsciiForTest(name));
+  // A 3 x 2 grey ramp as RGB, written by OpenImageIO (under a lower-case
+  // name, as its writers go by the extension too); "" or its error.
+  const auto write_ramp = [&](const std::string& name, const std::string& path) -> std::string {
+    const std::string written = dir.File("written-" + LowerAsciiForTest(name));
     auto out = OIIO::ImageOutput::create(written);
-    ASSERT_TRUE(out) << name << ": " << OIIO::geterror();
-    ASSERT_TRUE(out->open(written, OIIO::ImageSpec(3, 2, 3, OIIO::TypeDesc::UINT8))) << out->geterror();
-    std::vector<uint8_t> rgb;
-    for (uint8_t v : ramp) rgb.insert(rgb.end(), {v, v, v});
-    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, rgb.data())) << out->geterror();
-    ASSERT_TRUE(out->close());
+    if (!out) return OIIO::geterror();
+    const uint8_t ramp[6] = {0, 40, 80, 120, 160, 200};
+    uint8_t rgb[18];
+    for (size_t k = 0; k < 18; ++k) rgb[k] = ramp[k / 3];
+    if (!out->open(written, OIIO::ImageSpec(3, 2, 3, OIIO::TypeDesc::UINT8)) ||
+        !out->write_image(OIIO::TypeDesc::UINT8, rgb) || !out->close()) {
+      return out->geterror();
+    }
     fs::rename(written, path);
+    return "";
+  };
+  for (const char* name : {"h.ico", "h.gif", "h.iff", "h.sgi", "h.rla", "h.heic", "H.GIF", "h.dds"}) {
+    const std::string path = dir.File(name);
+    if (std::string(name) == "h.dds") {  // no DDS writer: the header of a 1 x 1 image
+      std::string dds = "DDS " + std::string(124, '\0');
+      dds[4] = 124, dds[12] = 1, dds[16] = 1;
+      dir.Write(name, dds);
+    } else {
+      ASSERT_EQ(write_ramp(name, path), "") << name;
+    }
     Result<Tile> t = ReadImageTile(path, false);
     ASSERT_FALSE(t.ok()) << name;
     EXPECT_EQ(t.status().code(), StatusCode::kInvalidArgument) << name;

@@ -1,6 +1,7 @@
-#include "io/exr_header.h"
+#include "io/image_headers.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -15,8 +16,10 @@ namespace {
 
 constexpr char kMagic[4] = {0x76, 0x2f, 0x31, 0x01};
 constexpr uint32_t kSingleTiled = 0x200;
-constexpr uint32_t kLongNames = 0x400;  // names of up to 255 bytes, not 31
 constexpr uint32_t kMultipart = 0x1000;
+// OpenEXR 3.1 reads names of up to 255 bytes whether or not the file sets its
+// long-names flag (0x400), which only its writers heed.
+constexpr size_t kNameLimit = 255;
 
 // A NUL-terminated string of at most `limit` bytes at the stream's position
 // into `out`; otherwise why not, for a message ("the file ends in it", ...).
@@ -24,10 +27,19 @@ const char* ReadName(std::ifstream& in, size_t limit, std::string* out) {
   out->clear();
   for (char c; in.get(c);) {
     if (c == '\0') return nullptr;
-    if (out->size() == limit) return limit == 31 ? "is over 31 bytes" : "is over 255 bytes";
+    if (out->size() == limit) return "is over 255 bytes";
     out->push_back(c);
   }
   return "is cut short by the file's end";
+}
+
+// A name from the file as it can stand in a message: bytes outside printable
+// ASCII become '?'.
+std::string Printable(std::string s) {
+  for (char& c : s) {
+    if (c < 0x20 || c > 0x7e) c = '?';
+  }
+  return s;
 }
 
 // A little-endian 32-bit field (OpenEXR's byte order on every machine).
@@ -90,7 +102,7 @@ struct PartClaim {
   bool has_window = false;
   int64_t x_min = 0, y_min = 0, x_max = 0, y_max = 0;
   double pixel_bytes = 0;      // the channels' bytes a pixel, sampling counted
-  int compression = 0;
+  int compression = 3;         // ZIP, what OpenEXR takes when a header names none
   bool tiled = false;          // a single-part file's flag, or a part's type
   int64_t tile_width = 0, tile_height = 0;
 
@@ -126,8 +138,6 @@ int LinesPerBlock(int compression) {
   return compression >= 0 && compression < 10 ? kLines[compression] : 256;
 }
 
-}  // namespace
-
 Status CheckExrHeaders(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return NotFound(path + ": cannot open");
@@ -140,7 +150,6 @@ Status CheckExrHeaders(const std::string& path) {
     return DataLoss(path + ": not an OpenEXR file (no magic number)");
   }
   if (!ReadLittle32(in, &version)) return DataLoss(path + ": OpenEXR file ends in its version");
-  const size_t name_limit = (version & kLongNames) ? 255 : 31;
   const bool multipart = version & kMultipart;
   // A header is attributes up to an empty name; a multi-part file's headers
   // follow each other up to an empty header.
@@ -151,34 +160,40 @@ Status CheckExrHeaders(const std::string& path) {
     PartClaim claim;
     claim.tiled = !multipart && (version & kSingleTiled);
     for (;; ++attributes) {
-      if (const char* why = ReadName(in, name_limit, &name)) {
+      if (const char* why = ReadName(in, kNameLimit, &name)) {
         return DataLoss(path + ": OpenEXR header " + std::to_string(header) + ": the name of attribute " +
                         std::to_string(attributes + 1) + " " + why);
       }
       if (name.empty()) break;
-      if (const char* why = ReadName(in, name_limit, &type)) {
-        return DataLoss(path + ": OpenEXR attribute '" + name + "': its type name " + why);
+      if (const char* why = ReadName(in, kNameLimit, &type)) {
+        return DataLoss(path + ": OpenEXR attribute '" + Printable(name) + "': its type name " + why);
       }
       uint32_t field = 0;
-      if (!ReadLittle32(in, &field)) return DataLoss(path + ": OpenEXR attribute '" + name + "' ends in its size");
+      if (!ReadLittle32(in, &field)) {
+        return DataLoss(path + ": OpenEXR attribute '" + Printable(name) + "' ends in its size");
+      }
       const int64_t size = int32_t(field), left = file_bytes - int64_t(in.tellg());
       if (size < 0 || size > left) {
-        return DataLoss(path + ": OpenEXR attribute '" + name + "' (" + type + ") claims " + std::to_string(size) +
+        return DataLoss(path + ": OpenEXR attribute '" + Printable(name) + "' (" + Printable(type) + ") claims " +
+                        std::to_string(size) +
                         " bytes; the file has " + std::to_string(left) + " left");
       }
       value.resize(size_t(size));
       in.read(value.data(), size);
       if (ValueBytesRead(type, value) != size) {
-        return DataLoss(path + ": OpenEXR attribute '" + name + "' is not a well-formed " + type + " of " +
+        return DataLoss(path + ": OpenEXR attribute '" + Printable(name) + "' is not a well-formed " + Printable(type) +
+                        " of " +
                         std::to_string(size) + " bytes");
       }
       claim.Note(name, type, value);
     }
     if (attributes == 0) return Status::Ok();  // the end of a multi-part file's headers
     if (claim.has_window) {
-      // OpenEXR allocates an offset table of a block's count and a block's
-      // buffer at open: a 257-byte file's data window asked for 2 GB. A file
-      // holds its offset tables, and its samples within MostImageBytesAFileHolds.
+      // At open, OpenEXR reads every part's offset table, one 8-byte offset
+      // a block, and allocates a block's buffer for the part OpenImageIO
+      // opens, the first: a 257-byte file's window asked for 2 GB. The
+      // tables are in the file; the block must be within what it can hold.
+      // (The whole image is checked once it is open: CheckReadBuffers.)
       const std::string part = multipart ? "part " + std::to_string(header) + "'s " : "";
       if (claim.x_min > claim.x_max || claim.y_min > claim.y_max) {
         return DataLoss(path + ": OpenEXR " + part + "data window (" + std::to_string(claim.x_min) + ", " +
@@ -193,18 +208,58 @@ Status CheckExrHeaders(const std::string& path) {
                         std::to_string(block_height) + " samples are out of range");
       }
       const int64_t across = (width + block_width - 1) / block_width, down = (height + block_height - 1) / block_height;
-      const double part_blocks = double(across) * double(down);  // each < 2^32 + 1
-      blocks += part_blocks;
-      const double claimed = claim.pixel_bytes * double(across * block_width) * double(down * block_height);
-      if (claimed > MostImageBytesAFileHolds(double(file_bytes)) || blocks * 8 > double(file_bytes)) {
-        return DataLoss(path + ": OpenEXR " + part + "data window of " + std::to_string(width) + " x " +
-                        std::to_string(height) + " samples claims " + std::to_string(int64_t(claimed / (1 << 20))) +
-                        " MB in " + std::to_string(int64_t(part_blocks)) + " blocks, more than its " +
-                        std::to_string(file_bytes) + " bytes can hold");
+      const std::string window = path + ": OpenEXR " + part + "data window of " + std::to_string(width) + " x " +
+                                 std::to_string(height) + " samples ";
+      blocks += double(across) * double(down);  // each < 2^32 + 1
+      if (blocks * 8 > double(file_bytes)) {
+        return DataLoss(window + "needs " + std::to_string(int64_t(blocks * 8 / (1 << 20))) +
+                        " MB of offset tables, more than its " + std::to_string(file_bytes) + " bytes hold");
+      }
+      const bool dwa = claim.compression == 8 || claim.compression == 9;
+      const double block_bytes = claim.pixel_bytes * double(block_width) * double(block_height);
+      if (header == 0 &&
+          block_bytes > MostImageBytesAFileHolds(double(file_bytes), dwa ? kMostBytesAByteDwa : kMostBytesAByte)) {
+        return DataLoss(window + "is read in blocks of " + std::to_string(int64_t(block_bytes / (1 << 20))) +
+                        " MB, more than its " + std::to_string(file_bytes) + " bytes can hold");
       }
     }
     if (!multipart) return Status::Ok();
   }
+}
+
+// A BMP's claimed pixels, at four bytes each (its reader widens palettes to
+// RGB and keeps alpha), against what its file can hold.
+Status CheckBmpHeader(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return NotFound(path + ": cannot open");
+  std::string header(26, '\0');
+  if (!in.read(header.data(), 26)) return Status::Ok();  // too short for a size: the reader says what is wrong
+  in.seekg(0, std::ios::end);
+  const int64_t file_bytes = int64_t(in.tellg());
+  const uint32_t info_size = Little32(header, 14);
+  int64_t width = 0, height = 0;
+  if (info_size == 12) {  // BITMAPCOREHEADER: 16-bit sizes
+    width = uint16_t(uint8_t(header[18]) | uint8_t(header[19]) << 8);
+    height = uint16_t(uint8_t(header[20]) | uint8_t(header[21]) << 8);
+  } else {  // BITMAPINFOHEADER and its successors; a height below zero is top-down
+    width = int32_t(Little32(header, 18));
+    height = int32_t(Little32(header, 22));
+  }
+  const double claimed = 4.0 * double(std::abs(width)) * double(std::abs(height));
+  if (claimed > MostImageBytesAFileHolds(double(file_bytes))) {
+    return DataLoss(path + ": BMP header claims " + std::to_string(std::abs(width)) + " x " +
+                    std::to_string(std::abs(height)) + " pixels (" + std::to_string(int64_t(claimed / (1 << 20))) +
+                    " MB), more than its " + std::to_string(file_bytes) + " bytes can hold");
+  }
+  return Status::Ok();
+}
+
+}  // namespace
+
+Status CheckImageHeader(const std::string& path, const std::string& format) {
+  if (format == "openexr") return CheckExrHeaders(path);
+  if (format == "bmp") return CheckBmpHeader(path);
+  return Status::Ok();
 }
 
 }  // namespace terrain
