@@ -654,6 +654,10 @@ TEST(ImageTileTest, ReadersThatCrashedAreRefusedByName) {
       std::string dds = "DDS " + std::string(124, '\0');
       dds[4] = 124, dds[12] = 1, dds[16] = 1;
       dir.Write(name, dds);
+    } else if (std::string(name) == "h.heic") {
+      // Only the file type box: OpenImageIO 2.4's HEIF writer reads past the
+      // pixels it is given (AddressSanitizer: stack-buffer-overflow).
+      dir.Write(name, std::string("\0\0\0\x18" "ftypheic\0\0\0\0" "mif1heic", 24));
     } else {
       ASSERT_EQ(write_ramp(name, path), "") << name;
     }
