@@ -42,18 +42,19 @@ std::string Printable(std::string s) {
   return s;
 }
 
-// A little-endian 32-bit field (OpenEXR's byte order on every machine).
-bool ReadLittle32(std::ifstream& in, uint32_t* out) {
-  unsigned char b[4];
-  if (!in.read(reinterpret_cast<char*>(b), 4)) return false;
-  *out = uint32_t(b[0]) | uint32_t(b[1]) << 8 | uint32_t(b[2]) << 16 | uint32_t(b[3]) << 24;
-  return true;
-}
-
 // The little-endian 32-bit field at `at` of `bytes`.
 uint32_t Little32(const std::string& bytes, size_t at) {
   return uint32_t(uint8_t(bytes[at])) | uint32_t(uint8_t(bytes[at + 1])) << 8 | uint32_t(uint8_t(bytes[at + 2])) << 16 |
          uint32_t(uint8_t(bytes[at + 3])) << 24;
+}
+
+// The little-endian 32-bit field at the stream's position (OpenEXR's byte
+// order on every machine).
+bool ReadLittle32(std::ifstream& in, uint32_t* out) {
+  std::string field(4, '\0');
+  if (!in.read(field.data(), 4)) return false;
+  *out = Little32(field, 0);
+  return true;
 }
 
 // The bytes OpenEXR's C++ library reads for a value of `type`, given the

@@ -21,6 +21,7 @@
 
 #include <unistd.h>
 
+#include "core/text.h"
 #include "io/tile_reader.h"
 
 namespace terrain {
@@ -50,6 +51,11 @@ void WriteImage(const std::string& path, int width, int height, int channels, OI
 
 bool Contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
+std::string FileBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
 // `bytes` with the first attribute named `name` (of its own type) renamed.
 std::string Renamed(std::string bytes, const std::string& name, const std::string& to) {
   const size_t at = bytes.find(name + '\0' + name + '\0');
@@ -57,10 +63,6 @@ std::string Renamed(std::string bytes, const std::string& name, const std::strin
   return bytes;
 }
 
-std::string LowerAsciiForTest(std::string s) {
-  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
 
 TEST(ImageTileTest, ReadsRowMajorNorthFirstAndFlips) {
   TempDir dir;
@@ -360,8 +362,7 @@ TEST(ImageTileTest, ExrFilesWithAttributesOfManyTypesLoad) {
         const std::string path = dir.File(std::string(compression) + "-" + std::to_string(tile) + "-" +
                                           std::to_string(parts) + ".exr");
         ASSERT_EQ(WriteExrWithAttributes(path, compression, tile, parts, px, width, height), "") << path;
-        std::ifstream in(path, std::ios::binary);
-        const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        const std::string bytes = FileBytes(path);
         // The types the check reads by their own rules, not by the size alone.
         for (const char* type : {"chlist", "box2i", "m44f", "stringvector", "floatvector", "v3f", "v2i",
                                  "rational", "timecode", "keycode", "double", "string"}) {
@@ -392,8 +393,7 @@ TEST(ImageTileTest, DamagedExrHeadersAreRefusedNamingTheAttribute) {
   std::vector<float> px(size_t(width) * height, 7.5f);
   const std::string good = dir.File("good.exr");
   ASSERT_EQ(WriteExrWithAttributes(good, "zip", 0, 1, px, width, height), "");
-  std::ifstream in(good, std::ios::binary);
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string bytes = FileBytes(good);
   ASSERT_TRUE(ReadImageTile(good, false).ok());
   // The size field of attribute `name` of `type`, set to `size`.
   const auto with_size = [&](const std::string& name, const std::string& type, uint32_t size) {
@@ -420,16 +420,14 @@ TEST(ImageTileTest, DamagedExrHeadersAreRefusedNamingTheAttribute) {
   // first is read), but its offset table must be in the file.
   const std::string two_parts_path = dir.File("two-parts.exr");
   ASSERT_EQ(WriteExrWithAttributes(two_parts_path, "zip", 0, 2, px, width, height), "");
-  std::ifstream two_parts_in(two_parts_path, std::ios::binary);
-  const std::string two_parts((std::istreambuf_iterator<char>(two_parts_in)), std::istreambuf_iterator<char>());
+  const std::string two_parts = FileBytes(two_parts_path);
   Result<Tile> first_part = ReadImageTile(dir.Write("wide-second-part.exr",
                                                     with_window(two_parts, 0, 0, (1 << 25) - 1025, 3)), false);
   ASSERT_TRUE(first_part.ok()) << first_part.status().message();
   EXPECT_EQ(first_part->RawAt(3, 4), 7.5);
   const std::string tiled_path = dir.File("tiled.exr");
   ASSERT_EQ(WriteExrWithAttributes(tiled_path, "zip", 16, 1, px, width, height), "");
-  std::ifstream tiled_in(tiled_path, std::ios::binary);
-  std::string tiled((std::istreambuf_iterator<char>(tiled_in)), std::istreambuf_iterator<char>());
+  std::string tiled = FileBytes(tiled_path);
   ASSERT_TRUE(ReadImageTile(tiled_path, false).ok());
   const size_t tiles_at = tiled.find(std::string("tiles") + '\0' + "tiledesc" + '\0') + 6 + 9 + 4;
   for (size_t i = 0; i < 8; ++i) tiled[tiles_at + i] = '\0';  // 0 x 0 tiles
@@ -595,8 +593,7 @@ TEST(ImageTileTest, BmpClaimingMoreThanItsFileHoldsIsRefusedAtOpen) {
   const std::string good = dir.File("good.bmp");
   WriteImage(good, 5, 4, 1, OIIO::TypeDesc::UINT8, std::vector<uint8_t>(20, 9));
   ASSERT_TRUE(ReadImageTile(good, false).ok());
-  std::ifstream in(good, std::ios::binary);
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string bytes = FileBytes(good);
   const auto with_size = [&](int32_t width, int32_t height) {
     std::string b = bytes;
     for (int i = 0; i < 4; ++i) {
@@ -635,7 +632,7 @@ TEST(ImageTileTest, ReadersThatCrashedAreRefusedByName) {
   // A 3 x 2 grey ramp as RGB, written by OpenImageIO (under a lower-case
   // name, as its writers go by the extension too); "" or its error.
   const auto write_ramp = [&](const std::string& name, const std::string& path) -> std::string {
-    const std::string written = dir.File("written-" + LowerAsciiForTest(name));
+    const std::string written = dir.File("written-" + LowerAscii(name));
     auto out = OIIO::ImageOutput::create(written);
     if (!out) return OIIO::geterror();
     const uint8_t ramp[6] = {0, 40, 80, 120, 160, 200};
@@ -665,7 +662,7 @@ TEST(ImageTileTest, ReadersThatCrashedAreRefusedByName) {
     ASSERT_FALSE(t.ok()) << name;
     EXPECT_EQ(t.status().code(), StatusCode::kInvalidArgument) << name;
     const std::string& msg = t.status().message();
-    EXPECT_TRUE(Contains(msg, path + ": '" + LowerAsciiForTest(fs::path(name).extension().string()) +
+    EXPECT_TRUE(Contains(msg, path + ": '" + LowerAscii(fs::path(name).extension().string()) +
                                   "' files are not read as heightmaps: OpenImageIO 2.4's "))
         << msg;
     EXPECT_TRUE(Contains(msg, "; convert it to PNG, TIFF or EXR")) << msg;
